@@ -57,18 +57,34 @@ FrameKin bodyNodeFrame(const Model& m, const Workspace& ws, int k, int n) {
     return f;
 }
 
-FrameKin groundFrame(const Model& m, const Body& b) {
+// Hinge point of a root body in N (from the origin of N).
+Vector3d groundPoint(const Model& m, const Body& b) {
+    return b.pnode == 0 ? b.hpoint : m.groundNodes[b.pnode].r;
+}
+
+FrameKin groundFrame(const Model& m, const Workspace& ws, const Body& b) {
     FrameKin f;
-    if (b.pnode == 0) f.p = b.hpoint;
-    else f.p = m.groundNodes[b.pnode].r;
+    f.p = groundPoint(m, b) - ws.origin;
     return f;
+}
+
+// o: the hinge point h of the first root body (its translations included).
+Vector3d referencePoint(const Model& m, double t, const double* q, const double* u, FuncGen::Side side) {
+    for (int k : m.order) {
+        const Body& b = m.bodies[k];
+        if (b.parent >= 0) continue;
+        Vector3d o = groundPoint(m, b);
+        for (const HingeDof& dof : b.tran) o += b.C_nP * dof.axis * dofMotion(m, dof, t, q, u, side).q;
+        return o;
+    }
+    return Vector3d::Zero();
 }
 
 // Hinge k: translations then rotations (spec §3, paper Eqs. 23–25).
 void hingeKinematics(const Model& m, int k, double t, const double* q, const double* u, Workspace& ws) {
     const Body& b = m.bodies[k];
     BodyKin& bk = ws.bodies[k];
-    const FrameKin P = b.parent < 0 ? groundFrame(m, b) : bodyNodeFrame(m, ws, b.parent, b.pnode);
+    const FrameKin P = b.parent < 0 ? groundFrame(m, ws, b) : bodyNodeFrame(m, ws, b.parent, b.pnode);
     bk.RP = P.R * b.C_nP;
     bk.wP = P.w;
     bk.nS = 0;
@@ -239,7 +255,7 @@ void elementInertia(const Model& m, Workspace& ws) {
 FrameKin nodeFrame(const Model& m, const Workspace& ws, const NodeRef& r) {
     if (r.body < 0) {
         FrameKin f;
-        f.p = m.groundNodes[r.node].r;
+        f.p = m.groundNodes[r.node].r - ws.origin;
         return f;
     }
     return bodyNodeFrame(m, ws, r.body, r.node);
@@ -260,6 +276,7 @@ void kinematics(const Model& m, double t, const double* q, const double* u, Work
     ws.t = t;
     ws.q = q;
     ws.u = u;
+    ws.origin = referencePoint(m, t, q, u, ws.side);
     for (int k : m.order) {
         hingeKinematics(m, k, t, q, u, ws);
         if (m.bodies[k].type == BodyType::Flex) nodeKinematics(m, k, q, u, ws);
@@ -728,13 +745,16 @@ double kineticEnergy(const Model& m, const Workspace& ws) {
 
 double potentialEnergy(const Model& m, const Workspace& ws) {
     double V = 0;
+    const double go = m.gravity.dot(ws.origin);
     for (size_t k = 0; k < m.bodies.size(); ++k) {
         const Body& b = m.bodies[k];
         const BodyKin& bk = ws.bodies[k];
+        // −m g·(o + r): positions are measured from o
         if (b.type == BodyType::Rigid) {
-            V -= b.mass * m.gravity.dot(bk.f.p + bk.f.R * b.cm);
+            V -= b.mass * (m.gravity.dot(bk.f.p + bk.f.R * b.cm) + go);
         } else {
-            for (size_t n = 0; n < b.nodes.size(); ++n) V -= b.nodes[n].mass * m.gravity.dot(bk.nodes[n].f.p);
+            for (size_t n = 0; n < b.nodes.size(); ++n)
+                V -= b.nodes[n].mass * (m.gravity.dot(bk.nodes[n].f.p) + go);
         }
         const int nr = static_cast<int>(b.rot.size());
         for (int i = 0; i < nr + static_cast<int>(b.tran.size()); ++i) {
@@ -780,7 +800,8 @@ Vector3d angularMomentum(const Model& m, const Workspace& ws) {
         const WheelKin& wk = ws.wheels[i];
         H += m.wheels[i].J * wk.aN * wk.aN.dot(wk.wr);
     }
-    return H;
+    // about o so far: H_O = H_o + o × P
+    return H + ws.origin.cross(linearMomentum(m, ws));
 }
 
 Vector3d linearMomentum(const Model& m, const Workspace& ws) {

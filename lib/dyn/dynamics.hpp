@@ -7,8 +7,11 @@
 //   generalizedForces f = Q − Σ partial velocities · inertial bias wrenches
 //   solve             M u̇ = f by Cholesky
 //   accelerations     actual accelerations and prescribed-DOF driving forces
-// Twists are (ω, v_O) with v_O the velocity of the body point at the origin O of N;
-// wrenches (moment about O, force), both in N components: a twist of a DOF is then
+// Twists are (ω, v_o) with v_o the velocity of the body point at o; wrenches
+// (moment about o, force), both in N components. o (Workspace::origin) is a point
+// fixed in N for the instant of the evaluation: the hinge point of the first root
+// body, so that positions stay small for a model far from the origin of N (every
+// position in the Workspace is measured from o; add ws.origin for N coordinates): a twist of a DOF is then
 // the partial velocity of every point outboard of it (Eqs. 26–28), and wrenches of a
 // subtree simply add.
 #pragma once
@@ -26,8 +29,9 @@ DofMotion dofMotion(const Model& m, const HingeDof& d, double t, const double* q
 
 void kinematics(const Model& m, double t, const double* q, const double* u, Workspace& ws);
 // Frame of node `node` of body `body` (-1: body 0); requires kinematics().
+// Its position is measured from ws.origin.
 FrameKin nodeFrame(const Model& m, const Workspace& ws, const NodeRef& r);
-// Adds an applied wrench (at O) to the element carrying node r (nothing for body 0).
+// Adds an applied wrench (about o) to the element carrying node r (nothing for body 0).
 void applyWrench(const Model& m, Workspace& ws, const NodeRef& r, const Vector6d& w);
 void applyForces(const Model& m, Workspace& ws);
 void compositeInertia(const Model& m, Workspace& ws);

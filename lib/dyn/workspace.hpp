@@ -16,14 +16,14 @@ struct FrameKin {
     Matrix3d R = Matrix3d::Identity();
     Vector3d p = Vector3d::Zero(), v = Vector3d::Zero(), w = Vector3d::Zero();
     Vector3d aB = Vector3d::Zero(), alphaB = Vector3d::Zero();
-    Vector6d AJ = Vector6d::Zero();  // spatial acceleration due to u̇ (Plücker at O), after solve
+    Vector6d AJ = Vector6d::Zero();  // spatial acceleration due to u̇ (Plücker at o), after solve
 };
 
 struct NodeKin {
     FrameKin f;                          // node frame (deformed)
     Vector3d theta = Vector3d::Zero();   // rotation vector θ_n = Ψ η
     Matrix3d T = Matrix3d::Identity();   // T(θ_n)
-    Eigen::Matrix<double, 6, Eigen::Dynamic> S;   // modal columns (twists at O), 6 × NM
+    Eigen::Matrix<double, 6, Eigen::Dynamic> S;   // modal columns (twists at o), 6 × NM
     Eigen::Matrix<double, 6, Eigen::Dynamic> G;   // Ic · S
     Matrix6d Ic = Matrix6d::Zero();      // composite inertia of the node and what hangs on it
     Vector6d W = Vector6d::Zero();       // bias wrench of the node and what hangs on it
@@ -35,7 +35,7 @@ struct BodyKin {
     FrameKin f;                          // body frame b_k at the hinge point h_k
     Matrix3d RP = Matrix3d::Identity();  // hinge frame P
     Vector3d wP = Vector3d::Zero();
-    Eigen::Matrix<double, 6, 6> S;       // free hinge DOF columns (twists at O)
+    Eigen::Matrix<double, 6, 6> S;       // free hinge DOF columns (twists at o)
     int nS = 0;
     int uOf[6] = {0, 0, 0, 0, 0, 0};     // speed index of each column
     Matrix6d Ic = Matrix6d::Zero();      // composite inertia of the subtree
@@ -69,6 +69,11 @@ struct Workspace {
     Eigen::VectorXd udot;
     Cholesky llt;                        // M = L Lᵀ, allocation-free for any NS
     double t = 0;
+    // The reference point o (N components) that every position above is measured
+    // from: the hinge point of the first root body at this instant. Twists and
+    // wrenches are about o, which keeps their moment parts small for a model far
+    // from the origin of N (a drifting free flier). Add it back for positions in N.
+    Vector3d origin = Vector3d::Zero();
     FuncGen::Side side = FuncGen::Side::Right;  // one-sided limit of functions at breakpoints
     const double* q = nullptr;           // the state being evaluated
     const double* u = nullptr;

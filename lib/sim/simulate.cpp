@@ -375,7 +375,7 @@ void OutputSet::values(const Plant& plant, const double* y, std::vector<double>&
         case OutKind::ModalE: v = y[m.bodies[k].etaQ + o.index - 1]; break;
         case OutKind::ModalED: v = y[L.nq + m.bodies[k].etaU + o.index - 1]; break;
         case OutKind::ModalEDD: v = ws.udot(m.bodies[k].etaU + o.index - 1); break;
-        case OutKind::BodyPos: v = ws.bodies[k].f.p(o.comp); break;
+        case OutKind::BodyPos: v = (ws.origin + ws.bodies[k].f.p)(o.comp); break;
         case OutKind::BodyE: {
             // Euler parameters of C_N,bk, sign kept continuous from row to row
             Eigen::Vector4d e = dcmToEuler(ws.bodies[k].f.R);
@@ -387,7 +387,7 @@ void OutputSet::values(const Plant& plant, const double* y, std::vector<double>&
         case OutKind::BodyW: v = (ws.bodies[k].f.R.transpose() * ws.bodies[k].f.w)(o.comp); break;
         case OutKind::NodePos: {
             const NodeRef r = findNode(m, o.id, o.index);
-            v = nodeFrame(m, ws, r).p(o.comp);
+            v = (ws.origin + nodeFrame(m, ws, r).p)(o.comp);
             break;
         }
         case OutKind::Signal:
