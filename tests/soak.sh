@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Long runs, not part of `make test` (`make soak`, about 5-15 minutes):
+# Long runs, not part of `make test` (`make soak`, about a minute):
 #  1. a free-flying branched tree (SPHERE root with three translations, gimbal
 #     children with hinge springs, a slider; no gravity, no dampers) for 2000 s:
 #     ENERGY, HX..HZ and PX..PZ stay constant;
@@ -200,13 +200,17 @@ BODY,2,RIGID,0.01
 HINGE,2,1,0
 HTRAN,2,1.0,0.0,0.0
 HSPRING,2,1,1.0e8,1.0e4
-INTEG,MSBDF,1e-5,1e-9,1e-12
+INTEG,MSBDF,1e-5,1e-11,1e-13
 TIME,0.0,200.0,0.1
 OUTPUT,H1.Q1,H2.Q1,ENERGY,WORK
 EOF
 if run stiff "$tmp/stiff.dat"; then
     ok "stiff: 200 s MSBDF run (${secs}s)"
     # E0 = 0.5 J; ENERGY - WORK within 1e-5 J; x1 within 2e-3 m of the closed form.
+    # BDF formulas damp an oscillation numerically (energy lost, not booked in
+    # WORK): over the 316 slow periods it is 1.6e-4, 1.3e-5, 5.6e-6, 1.2e-6 J at
+    # RELTOL 1e-8, 1e-9, 1e-10, 1e-11 (measured), falling with the tolerance as an
+    # integration error must; RELTOL 1e-11 leaves a margin of 8 below 1e-5 J.
     report stiff "$(check "$tmp/stiff.csv" 200 \
         "energy-work:ENERGY-WORK:1e-5" \
         "slow-mode:H1_Q1-0.1*cos(sqrt(100/1.01)*t):2e-3:abs" \

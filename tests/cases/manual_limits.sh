@@ -3,7 +3,9 @@
 # §1.4  a treeflx cantilever on a hub at a constant rate Ω (no geometric
 #       stiffness): in-plane frequency √(ω1² − Ω²) below ω1, growth at
 #       √(Ω² − ω1²) above it, out-of-plane frequency unchanged;
-# §3.1  a GIMBAL x,y,z body passing near the lock: large angle rates, ENERGY kept.
+# §3.1  a GIMBAL x,y,z body passing near the lock: large angle rates, ENERGY kept;
+# §4.1  MSBDF damps a lightly damped mode numerically: ENERGY − WORK of a stiff
+#       chain falls by about 1.3e-5 J at RELTOL 1e-9, and much less at 1e-11.
 # Prints PASS/FAIL lines.
 set -u
 cd "$(dirname "$0")/../.."
@@ -82,3 +84,32 @@ if (cd "$T" && "$BIN/treetops" lock.dat > /dev/null 2>&1); then
         pass manual_limits_gimbal_near_lock
     else fail manual_limits_gimbal_near_lock "max H1.Q2 $q2, max |H1.U1| $u1, ENERGY drift $de"; fi
 else fail manual_limits_gimbal_near_lock "treetops failed"; fi
+
+# bdf RELTOL: the largest change of ENERGY − WORK over 200 s of a stiff chain
+bdf() {
+    cat > "$T/bdf.dat" <<EOD
+TITLE   stiff two-mass chain, MSBDF
+BODY    1           RIGID       1.0
++       0.01        0.01        0.01
+HINGE   1           0           0
+HTRAN   1           1.0         0.0         0.0
+HSPRING 1           1           100.0
+HINIT   1           1           0.1
+BODY    2           RIGID       0.01
++       0.001       0.001       0.001
+HINGE   2           1           0
+HTRAN   2           1.0         0.0         0.0
+HSPRING 2           1           1.0e8       1.0e4
+INTEG   MSBDF       1e-5        $1          1e-13
+TIME    0.0         200.0       0.1
+OUTPUT  ENERGY      WORK
+EOD
+    (cd "$T" && "$BIN/treetops" bdf.dat > /dev/null 2>&1) &&
+        awk -F, 'NR == 2 { d0 = $2 - $3 } NR > 1 && !/^#/ { d = $2 - $3 - d0; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.6g\n", m }' "$T/bdf.csv"
+}
+d9=$(bdf 1e-9); d11=$(bdf 1e-11)
+if [ -n "$d9" ] && [ -n "$d11" ]; then
+    near manual_limits_msbdf_drift_reltol_1e-9 "$d9" 1.3e-5 0.5
+    if awk -v a="$d9" -v b="$d11" 'BEGIN { exit !(b < a / 5) }'; then pass manual_limits_msbdf_drift_falls_with_reltol
+    else fail manual_limits_msbdf_drift_falls_with_reltol "drift $d11 J at 1e-11 against $d9 J at 1e-9"; fi
+else fail manual_limits_msbdf_runs "treetops failed"; fi
