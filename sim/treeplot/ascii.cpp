@@ -126,10 +126,9 @@ void drawPanel(const Plot& plot, size_t index, std::ostream& os) {
     const Panel& p = plot.panels[index];
     Range tr, yr;
     for (double v : t.columns[0]) tr.add(v);
-    for (int c : p.columns)
-        for (double v : t.columns[c]) yr.add(v);
     tr.settle();
-    yr.settle();
+    const YRange y = panelRange(t, p);   // a flat panel gets a padded range, so its labels differ
+    yr.lo = y.lo, yr.hi = y.hi;
     // title, axis, time labels and one legend line per curve around the grid
     // (an odd count puts the middle label exactly halfway)
     int rows = kLines - 3 - static_cast<int>(p.columns.size());
@@ -159,8 +158,10 @@ void drawPanel(const Plot& plot, size_t index, std::ostream& os) {
 }  // namespace
 
 void drawAscii(const Plot& plot, std::ostream& os) {
-    os << plot.title << '\n';
-    if (!plot.note.empty()) os << "note: " << plot.note << '\n';
+    // long titles and notes are wrapped, not run past the 80 columns
+    for (const std::string& line : wrapText(plot.title, kWidth)) os << line << '\n';
+    if (!plot.note.empty())
+        for (const std::string& line : wrapText("note: " + plot.note, kWidth)) os << line << '\n';
     for (size_t i = 0; i < plot.panels.size(); ++i) {
         os << '\n';
         drawPanel(plot, i, os);

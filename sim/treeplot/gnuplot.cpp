@@ -71,25 +71,44 @@ std::string terminalLines(const std::string& out, int height) {
         height);
 }
 
+// Characters of the title per line: about 7 px each at the 10-point font,
+// within the 1000 px width.
+constexpr size_t kTitleWidth = 120;
+
 std::string scriptText(const Plot& plot, const std::string& data, const std::string& target,
                        const std::string& out) {
     const Table& t = *plot.table;
     const int n = static_cast<int>(plot.panels.size());
-    std::string title = plot.title;
-    if (!plot.note.empty()) title += "\n" + plot.note;
-    std::string s = "set encoding utf8\n" + terminalLines(out, 80 + 280 * n);
+    // the title and the note wrapped, so that a long one is not cut off at the edges
+    std::vector<std::string> lines = wrapText(plot.title, kTitleWidth);
+    if (!plot.note.empty())
+        for (const std::string& l : wrapText(plot.note, kTitleWidth)) lines.push_back(l);
+    std::string title;
+    for (size_t i = 0; i < lines.size(); ++i) title += (i ? "\n" : "") + lines[i];
+    // Fixed margins and spacing (pixels, as fractions of the picture) make every
+    // panel the same size, with its plot area's left and right edges aligned
+    // whatever the width of its tick labels.
+    const int nl = static_cast<int>(lines.size());
+    const int top = 20 + 18 * nl, bottom = 55, gap = 45, panelH = 240;
+    const int height = top + bottom + n * panelH + (n - 1) * gap;
+    const auto frac = [height](int px) { return static_cast<double>(px) / height; };
+    std::string s = "set encoding utf8\n" + terminalLines(out, height);
     s += "set output " + quoted(target) + "\n";
     s += "set datafile missing \"NaN\"\nset grid\nset key right top opaque box\n";
     // one row (a run that failed after T0) still gets a time axis and a visible point
     const double t0 = t.columns[0].front(), t1 = t.columns[0].back();
     s += t1 > t0 ? fmt::format("set xrange [{}:{}]\n", t0, t1) : fmt::format("set xrange [{}:{}]\n", t0 - 0.5, t0 + 0.5);
     const char* style = t.rows() > 1 ? "lines lw 1.5" : "linespoints pt 7";
-    s += fmt::format("set multiplot layout {},1 title {}\n", n, quoted(title));
+    s += fmt::format("set multiplot layout {},1 title {} margins 0.1,0.97,{:.6f},{:.6f} spacing 0,{:.6f}\n", n,
+                     quoted(title), frac(bottom), 1 - frac(top), frac(gap));
     int col = 2;
     for (int i = 0; i < n; ++i) {
         const Panel& p = plot.panels[i];
         s += "set ylabel " + quoted(axisLabel(p)) + "\n";
         s += i == n - 1 ? "set xlabel \"TIME [s]\"\n" : "unset xlabel\n";
+        // a flat curve gets a range of its own instead of one with equal tick labels
+        const YRange yr = panelRange(t, p);
+        s += yr.flat ? fmt::format("set yrange [{}:{}]\n", yr.lo, yr.hi) : std::string("set autoscale y\n");
         s += "plot ";
         for (size_t k = 0; k < p.columns.size(); ++k, ++col)
             s += fmt::format("{}{} using 1:{} with {} title {}", k ? ", \\\n     " : "",

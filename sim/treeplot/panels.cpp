@@ -1,5 +1,7 @@
 #include "panels.hpp"
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <fstream>
 #include <regex>
 #include "model/names.hpp"
@@ -88,6 +90,48 @@ std::vector<Panel> makePanels(const Table& t, const std::vector<int>& columns, c
             panels.push_back({g.label, g.unit, {g.columns.begin() + i, g.columns.begin() + end}});
         }
     return panels;
+}
+
+YRange panelRange(const Table& t, const Panel& p) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (int c : p.columns)
+        for (double v : t.columns[c])
+            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    YRange r;
+    if (lo > hi) return r;
+    const double mag = std::max(std::abs(lo), std::abs(hi));
+    if (hi - lo > 1e-5 * mag) {
+        r.lo = lo, r.hi = hi;
+        return r;
+    }
+    const double c = 0.5 * (lo + hi);
+    const double pad = c == 0 ? 1 : std::pow(10.0, std::floor(std::log10(std::abs(c))));
+    r.lo = c - pad, r.hi = c + pad, r.flat = true;
+    return r;
+}
+
+std::vector<std::string> wrapText(const std::string& text, size_t width) {
+    std::vector<std::string> lines;
+    std::stringstream paragraphs(text);
+    std::string para;
+    while (std::getline(paragraphs, para)) {
+        std::stringstream words(para);
+        std::string word, line;
+        while (words >> word) {
+            while (word.size() > width) {
+                if (!line.empty()) lines.push_back(line), line.clear();
+                lines.push_back(word.substr(0, width));
+                word.erase(0, width);
+            }
+            if (word.empty()) continue;
+            if (line.empty()) line = word;
+            else if (line.size() + 1 + word.size() <= width) line += " " + word;
+            else lines.push_back(line), line = word;
+        }
+        lines.push_back(line);
+    }
+    if (lines.empty()) lines.push_back("");
+    return lines;
 }
 
 }  // namespace tp

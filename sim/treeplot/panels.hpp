@@ -31,6 +31,21 @@ struct Panel {
 // Axis label "Angles [rad]" (or just the label when the unit is unknown).
 std::string axisLabel(const Panel& p);
 
+// The y range a panel is drawn with: the data's minimum and maximum, except for
+// a flat panel (every value equal, or the spread below 1e-5 of the magnitude,
+// where axis labels of six or so digits would all read the same), which is
+// drawn centred on its value ± a round pad (the power of ten at or below the
+// value, or ±1 about 0). `flat` says which it was. No finite value: −1…1.
+struct YRange {
+    double lo = -1, hi = 1;
+    bool flat = false;
+};
+YRange panelRange(const Table& t, const Panel& p);
+
+// Splits text into lines of at most `width` characters at blanks (a word
+// longer than the width is cut); existing line breaks are kept.
+std::vector<std::string> wrapText(const std::string& text, size_t width);
+
 // Columns grouped by kind, groups in order of first appearance, at most
 // `perPanel` curves in one panel (a larger group fills several).
 std::vector<Panel> makePanels(const Table& t, const std::vector<int>& columns, const HingeRotations& hinges,

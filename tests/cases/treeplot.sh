@@ -64,6 +64,21 @@ check treeplot_incomplete_note "grep -qx 'note: run incomplete: t=2: singular ma
 "$BIN" "$T/sine.csv" H1.Q1 -o "$T/q.txt" > /dev/null 2>&1
 check treeplot_txt_file "grep -q '^Panel 1/1: ' '$T/q.txt'" "-o .txt did not write the text plot"
 
+# A flat curve (constant, or varying below what six-digit labels show) gets a
+# padded range with distinct labels: -8.5 ± 1; 1e-15 of rounding noise alike.
+"$BIN" "$T/sine.csv" ENERGY --ascii > "$T/flat.txt" 2>&1
+flat_labels() { sed -n 's/^ *\([-0-9.e+]*\)|.*/\1/p' "$1" | grep . | tr '\n' ' '; }
+check treeplot_ascii_flat_range "[ \"\$(flat_labels '$T/flat.txt')\" = '-7.5 -8.5 -9.5 ' ]" "flat axis labels: $(flat_labels "$T/flat.txt")"
+printf 'TIME,ENERGY\n0,-8.609084932144556\n1,-8.60908493214455\n2,-8.609084932144556\n' > "$T/nearflat.csv"
+"$BIN" "$T/nearflat.csv" ENERGY --ascii > "$T/nearflat.txt" 2>&1
+check treeplot_ascii_near_flat_range "[ \"\$(flat_labels '$T/nearflat.txt')\" = '-7.609 -8.609 -9.609 ' ]" \
+    "near-flat axis labels: $(flat_labels "$T/nearflat.txt")"
+# A long title and a long note are wrapped within the 80 columns, every word kept.
+long="A title far longer than the eighty columns of a terminal, which treeplot must wrap at a blank"
+"$BIN" "$T/bad.csv" H1.Q1 --ascii --title "$long" > "$T/long.txt" 2>&1
+check treeplot_ascii_long_title "[ \$(awk 'length(\$0) > 80' '$T/long.txt' | wc -l) -eq 0 ] && [ \"\$(sed -n '1,2p' '$T/long.txt' | tr '\n' ' ' | sed 's/ \$//')\" = '$long' ]" \
+    "title lines: $(sed -n '1,3p' "$T/long.txt" | tr '\n' '|')"
+
 # DOF 2 of that hinge is its translation: metres, in a panel of its own.
 printf 'TIME,H1.Q1,H1.Q2,H1.F2\n0,0,0,1\n1,0.5,0.2,2\n' > "$T/slide.csv"
 cp "$T/sine.out" "$T/slide.out"
@@ -87,6 +102,20 @@ if command -v gnuplot > /dev/null; then
     rc=$?
     check treeplot_svg "[ $rc -eq 0 ] && grep -q '<svg' '$T/p.svg'" "exit $rc, no <svg: $(head -3 "$T/err")"
     check treeplot_svg_labels "grep -q 'Angles \\[rad\\]' '$T/p.svg' && grep -q 'Energy and work \\[J\\]' '$T/p.svg'" "axis labels missing in the SVG"
+    # Fixed margins: every panel's plot area starts at the same x (the left end of
+    # each horizontal tick mark), whatever the width of its tick labels.
+    "$BIN" "$T/sine.csv" H1.Q1 ENERGY WORK -o "$T/al.svg" 2> "$T/err"
+    lefts=$(grep -oE "d='M[0-9.]+,([0-9.]+) L[0-9.]+,\1 M" "$T/al.svg" | sed -E "s/d='M([0-9.]+),.*/\1/" | sort -u | tr '\n' ' ')
+    check treeplot_svg_panels_aligned "[ \$(echo $lefts | wc -w) -eq 1 ]" "y tick marks start at x = $lefts"
+    # The flat ENERGY panel alone: its tick labels are all different.
+    "$BIN" "$T/sine.csv" ENERGY -o "$T/flat.svg" 2> "$T/err"
+    ticks=$(grep -A1 'text-anchor="end"' "$T/flat.svg" | grep -oE '<text>[^<]*</text>' | sed 's/<[^>]*>//g' | grep -v ENERGY)
+    check treeplot_svg_flat_ticks "[ \$(echo \"\$ticks\" | wc -l) -ge 3 ] && [ \$(echo \"\$ticks\" | sort | uniq -d | wc -l) -eq 0 ]" \
+        "tick labels: $(echo "$ticks" | tr '\n' ' ')"
+    # A long title and note are wrapped onto several lines, all of their text kept.
+    "$BIN" "$T/bad.csv" H1.Q1 --title "$long $long" -o "$T/long.svg" 2> "$T/err"
+    tl=$(grep -A1 'text-anchor="middle"' "$T/long.svg" | grep -oE '<text>[^<]*</text>' | sed 's/<[^>]*>//g' | sed -n '1,/singular mass matrix/p' | tr '\n' ' ' | sed 's/ $//')
+    check treeplot_svg_long_title "[ \"\$tl\" = \"$long $long run incomplete: t=2: singular mass matrix\" ]" "title lines: $tl"
     check treeplot_no_temp_left "[ \$(ls -A '$T' | grep -c 'tmp') -eq 0 ]" "temporary file left in $T"
 else
     echo "(gnuplot not installed: PNG and SVG cases skipped)"
