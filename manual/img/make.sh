@@ -56,7 +56,7 @@ shrink "$T/spinning_top.png" "$IMG/spinning_top.png"
 picture attitude_control B1.WX B1.WY B1.WZ A1 A2 A3
 picture pointing_system H2.Q1 H2.Q2 E1.1 E1.2
 picture user_controller H1.Q1 U1.1 A1
-picture jet_limit_cycle H1.Q1 H1.U1 S2 A1
+picture jet_limit_cycle H1.Q1 H1.U1 S2
 
 # Flexible-body gallery (manual/gallery-flex.md)
 picture flexible_arm H1.Q1 E2.1 N2.7.Z

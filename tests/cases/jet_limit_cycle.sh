@@ -105,3 +105,19 @@ check jet_limit_cycle_energy '
     { if (NR == 2) { e0 = e; d0 = e - w } d = e - w - d0; if (d < 0) d = -d; if (d > m) m = d }
     END { r = e0 / 2.5e-5 - 1; if (r < 0) r = -r; if (r < 1e-12 && m < 1e-9 * 2.5e-5) printf "PASS ENERGY(0) = 2.5e-5 J, ENERGY - WORK drift %.1e J\n", m
           else printf "FAIL ENERGY(0) %.17g, drift %g\n", e0, m }'
+
+# The run's numbers quoted in manual/gallery-control.md, against this run.
+PAGE=manual/gallery-control.md
+flat=$(tr '\n' ' ' < "$PAGE" | tr -s ' ' | sed 's/−/-/g')
+starts=$(awk -F, 'NR > 1 && $5 != 0 && p == 0 { printf "%s%.2f", n++ ? ", " : "", $1 } { p = $5 }' "$T/j.csv")
+case "$flat" in
+    *"at t = ${starts% *} and ${starts##* } s"*|*"at t = ${starts%, *} and ${starts##*, } s"*) pass "jet_limit_cycle_page_pulse_times ($starts)" ;;
+    *) fail jet_limit_cycle_page_pulse_times "the run fires at $starts" ;;
+esac
+read -r lo hi < <(awk -F, 'NR > 1 { if ($2 > h) h = $2; if ($2 < l) l = $2 } END { printf "%.7f %.7f\n", l, h }' "$T/j.csv")
+case "$flat" in *"between **$lo and $hi rad**"*) pass jet_limit_cycle_page_angle_range ;; *) fail jet_limit_cycle_page_angle_range "run: $lo to $hi" ;; esac
+hp=$(awk -F, 'NR > 1 && $5 != 0 && p == 0 { n++; if (n == 1) f = $1; l = $1 } { p = $5 } END { printf "%.2f", (l - f) / (n - 1) }' "$T/j.csv")
+case "$flat" in *"half-period is **$hp s**"*) pass jet_limit_cycle_page_half_period ;; *) fail jet_limit_cycle_page_half_period "run: $hp s" ;; esac
+fr=$(awk -F, 'NR > 1 { if ($5 != 0) last = $1; if ($5 == 0 && last != "" && $1 - last >= 1) { n++; if ($4 != ($3 > 0 ? 0.0005 : -0.0005)) k++ } }
+    END { printf "%.4f over %d rows", k / n, n }' "$T/j.csv")
+case "$flat" in *"($fr, against 0.0956"*) pass jet_limit_cycle_page_noise_fraction ;; *) fail jet_limit_cycle_page_noise_fraction "run: $fr" ;; esac
