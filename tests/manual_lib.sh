@@ -93,7 +93,7 @@ freq() {
         END { m = s / n; k = 0
               for (i = 2; i <= n; ++i) if (v[i-1] < m && v[i] >= m) {
                   x = t[i-1] + (m - v[i-1]) * (t[i] - t[i-1]) / (v[i] - v[i-1]); if (!k++) a = x; b = x }
-              printf "%.10g\n", k > 1 ? (k - 1) / (b - a) : 0 }' "$1"
+              printf "%.10g\n", (k > 1) ? (k - 1) / (b - a) : 0 }' "$1"
 }
 
 # fenced_block PAGE TEXT: the code block of PAGE that has a line containing TEXT.
