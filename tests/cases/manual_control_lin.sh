@@ -111,3 +111,13 @@ if "$BIN/treetops" ex.dat > ex.log 2>&1; then
     quoted manual_linearization_example_freq_run $L "a 0.407 Hz mode with damping ratio 0.013" 0.407 "$lf"
     quoted manual_linearization_example_zeta_run $L "a 0.407 Hz mode with damping ratio 0.013" 0.013 "$lz"
 else fail manual_linearization_example_runs "$(tail -1 ex.log)"; fi
+
+# ---- limits.md §5 quotes the same pendulum's −g/l and its relative error ----------------
+LIM=$TOP/manual/limits.md
+if [ -s m.m ]; then
+    a=$(sed -n 's/^ *-\([0-9.e-]*\) -0\.2.*/-\1/p' m.m)
+    quoted manual_limits_lin_minus_g $LIM "−g/l comes out as −9.809999999998368 instead of −9.81" -9.809999999998368 "$a" 1e-9
+    re=$(awk -v a="$a" 'BEGIN { e = (a + 9.81) / 9.81; if (e < 0) e = -e; printf "%.3g", e }')
+    if _flat < "$LIM" | grep -qF "a relative error of 2·10⁻¹³" && awk -v e="$re" 'BEGIN { exit !(e < 2e-12) }'; then pass "manual_limits_lin_error (run $re)"
+    else fail manual_limits_lin_error "relative error $re"; fi
+fi
