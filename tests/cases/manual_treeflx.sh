@@ -5,6 +5,9 @@
 # (βL)²/(2π)·√(EI/(mL⁴)), βL the roots of cos βL cosh βL = −1, Blevins Table
 # 8-1, for L = 2, EI = 1e4, m = 1.5); the second table of §7 (free–free,
 # pinned–free, tip mass, torsion); and the free vibration of §6 in treetops.
+# Then the rest of the page: the file written by the first command, the free
+# beam's modes, the listing's body block, the exact values, the NE = 6 ratio for
+# three beams, the axial mode, the second table's errors, rotary inertia.
 # Prints PASS/FAIL lines.
 set -u
 cd "$(dirname "$0")/../.."
@@ -90,3 +93,61 @@ if (cd "$T" && "$SIM" vib.dat > /dev/null 2>&1); then
         pass manual_treeflx_mast_energy
     else fail manual_treeflx_mast_energy "ENERGY - WORK: start and drift $ew"; fi
 else fail manual_treeflx_mast_runs "treetops failed"; fi
+
+# ---- the other outputs and numbers of the page ----------------------------------------
+. tests/manual_lib.sh
+TF=${TT_BIN:-$PWD/build}/treeflx
+# §2: the file written by the command at the top, line by line where the page has them (… elides)
+"$TF" --length 2 --ei 1e4 --gj 5e3 --ea 1e7 --mass-per-length 1.5 --elements 10 --modes 4 --with-body -o "$T/top.dat" 2> /dev/null
+fenced_block "$PAGE" '$ treeflx: uniform Euler-Bernoulli beam, lumped mass, unit modal mass' > "$T/exp_top"
+missing=""
+while IFS= read -r line; do [ "$line" = "…" ] && continue; grep -qxF -- "$line" "$T/top.dat" || missing="$missing [$line]"; done < "$T/exp_top"
+order=$(grep -vxF '…' "$T/exp_top" | while IFS= read -r l; do grep -nxF -- "$l" "$T/top.dat" | head -1 | cut -d: -f1; done | awk 'NR > 1 && $1 <= p { bad = 1 } { p = $1 } END { print bad ? "no" : "yes" }')
+if [ -z "$missing" ] && [ "$order" = yes ]; then pass manual_treeflx_file_lines
+else fail manual_treeflx_file_lines "not in treeflx's file (or out of order):$missing"; fi
+tip=$(awk -F, '/^SHAPE,1,1,11,/ { print $6 }' "$T/top.dat")
+quoted manual_treeflx_tip_translation "$PAGE" "The tip translation in mode 1 is 1.1502 per unit modal coordinate" 1.1502 "$tip"
+quoted manual_treeflx_tip_continuous "$PAGE" "it would be 2/√(m L) = 1.1547" 1.1547 "$(awk 'BEGIN { print 2 / sqrt(3) }')"
+# §5: the free beam's rigid and flexible modes
+page_command "$PAGE" "build/treeflx --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 \\" > "$T/cmd_free"
+awk -v m='$ build/treeflx --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 \' '/^[ ]*(```|~~~)/ { if (on) exit; fence = !fence; next }
+    on { if (/^[ ]+/) next; print; next } fence && $0 == m { on = 1 }' "$PAGE" > "$T/exp_free"
+(cd "$(dirname "$TF")/.." && bash "$T/cmd_free") > "$T/act_all" 2>&1
+# the page elides modes 2–4 (rigid like 1 and 5)
+awk '/mode [234] / && /rigid/ { if (!e++) print "…"; next } { print }' "$T/act_all" > "$T/act_free"
+same_block manual_treeflx_free_modes "$T/exp_free" "$T/act_free" 1e-12
+# §6: the listing's FLEX body block for the mast
+if [ -s "$T/vib.out" ]; then
+    fenced_block "$PAGE" "  BODY 1 (FLEX), hinge to N" > "$T/exp_body"
+    n=$(wc -l < "$T/exp_body")
+    grep -A $((n - 1)) '^  BODY 1 (FLEX), hinge to N' "$T/vib.out" > "$T/act_body"
+    same_block manual_treeflx_listing_body "$T/exp_body" "$T/act_body" 1e-6
+fi
+quoted manual_treeflx_lumped_inertia "$PAGE" "adds m L Le²/6 = 0.02" 0.02 "$(awk 'BEGIN { print 1.5 * 2 * 0.2^2 / 6 }')"
+quoted manual_treeflx_damped "$PAGE" "frequency 11.370437 × √(1 − 0.005²) = 11.370294 Hz" 11.370294 "$(awk 'BEGIN { printf "%.10g", 11.370436610892874 * sqrt(1 - 0.005^2) }')"
+# §7: the exact values and the NE = 6 ratio for three beams
+for k in "1 1.875104068711961 11.42261" "2 4.694091132974175 71.58426" "3 7.854757438237613 200.43800"; do
+    set -- $k
+    quoted "manual_treeflx_exact_mode$1" "$PAGE" "they are 11.42261, 71.58426 and 200.43800 Hz" "$3" "$(awk -v b="$2" 'BEGIN { printf "%.10g", b*b*sqrt(1e4/(1.5*16))/(2*3.141592653589793) }')"
+done
+ratio() {   # L EI m: NE = 6 first frequency over the Euler–Bernoulli one
+    local f; f=$("$TF" --length "$1" --ei "$2" --gj 1e3 --ea 1e9 --mass-per-length "$3" --elements 6 --modes 2 2> /dev/null | sed -n 's/^\$ treeflx: mode 1 \([^ ]*\) Hz.*/\1/p')
+    awk -v f="$f" -v L="$1" -v EI="$2" -v m="$3" 'BEGIN { printf "%.12g", f / (1.875104068711961^2 * sqrt(EI / (m * L^4)) / (2*3.141592653589793)) }'
+}
+quoted manual_treeflx_ne6_ratio_mast "$PAGE" "NE = 6 gives 0.987416030 × f_1" 0.987416030 "$(ratio 2 1e4 1.5)"
+quoted manual_treeflx_ne6_ratio_link "$PAGE" "NE = 6 gives 0.987416030 × f_1" 0.987416030 "$(ratio 1.2 2000 3)"
+quoted manual_treeflx_ne6_ratio_array "$PAGE" "NE = 6 gives 0.987416030 × f_1" 0.987416030 "$(ratio 5 1000 2)"
+# modes 1–6 are the three bending pairs; without rotary inertia there is no torsion mode, so mode 7 is axial
+axial=$("$TF" --length 2 --ei 1e4 --gj 5e3 --ea 1e7 --mass-per-length 1.5 --elements 10 --modes 8 2> /dev/null | sed -n 's/^\$ treeflx: mode 7 \([^ ]*\) Hz.*/\1/p')
+quoted manual_treeflx_axial "$PAGE" "the first axial mode, at 322 Hz" 322 "$axial"
+for row in "free 4.730041 72.6849 70.5158 72.5445 −2.98 −0.193" "pinned 3.926602 50.0897 49.4435 50.0487 −1.29 −0.082"; do
+    set -- $row
+    quoted "manual_treeflx_${1}_ne10_error" "$PAGE" "$4 Hz ($6 %)" "$6" "$(awk -v a="$4" -v e="$3" 'BEGIN { print 100 * (a / e - 1) }')"
+    quoted "manual_treeflx_${1}_ne40_error" "$PAGE" "$5 Hz ($7 %)" "$7" "$(awk -v a="$5" -v e="$3" 'BEGIN { print 100 * (a / e - 1) }')"
+done
+quoted manual_treeflx_tipmass_error "$PAGE" "5.05894 Hz (−0.006 %)" -0.006 "$(awk 'BEGIN { print 100 * (5.05894 / 5.05925 - 1) }')"
+quoted manual_treeflx_torsion_error "$PAGE" "27.9491 Hz (−0.006 %)" -0.006 "$(awk 'BEGIN { print 100 * (27.9491 / 27.9508 - 1) }')"
+rb=$("$TF" --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 --rotary-bending 0.05 --elements 40 --modes 2 2> /dev/null | sed -n 's/^\$ treeflx: mode 1 \([^ ]*\) Hz.*/\1/p')
+quoted manual_treeflx_rotary_bending "$PAGE" "the first one of this beam is 11.2040 Hz instead of 11.4193 Hz at NE = 40" 11.2040 "$rb"
+quoted manual_treeflx_rotary_bending_ref "$PAGE" "the first one of this beam is 11.2040 Hz instead of 11.4193 Hz at NE = 40" 11.4193 \
+    "$("$TF" --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 --elements 40 --modes 2 2> /dev/null | sed -n 's/^\$ treeflx: mode 1 \([^ ]*\) Hz.*/\1/p')"
