@@ -151,3 +151,12 @@ rb=$("$TF" --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 --rotary-
 quoted manual_treeflx_rotary_bending "$PAGE" "the first one of this beam is 11.2040 Hz instead of 11.4193 Hz at NE = 40" 11.2040 "$rb"
 quoted manual_treeflx_rotary_bending_ref "$PAGE" "the first one of this beam is 11.2040 Hz instead of 11.4193 Hz at NE = 40" 11.4193 \
     "$("$TF" --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 --elements 40 --modes 2 2> /dev/null | sed -n 's/^\$ treeflx: mode 1 \([^ ]*\) Hz.*/\1/p')"
+# treeflx(1) quotes the NE = 10 errors, and "a quarter of that with 20"
+MAN=manual/man/treeflx.1
+read -r e1 e2 e3 < <(grep -E '^\| 10 \| ' "$PAGE" | awk -F'|' '{ for (i = 4; i <= 8; i += 2) { x = $i; gsub(/[ %−]/, "", x); printf "%s ", x } print "" }')
+read -r q1 q2 q3 < <(grep -E '^\| 20 \| ' "$PAGE" | awk -F'|' '{ for (i = 4; i <= 8; i += 2) { x = $i; gsub(/[ %−]/, "", x); printf "%s ", x } print "" }')
+if grep -qF 'error about \-0.46\ %, \-1.6\ %, \-2.6\ % for the first' "$MAN" && grep -qF 'a quarter of that with 20' "$MAN" &&
+   awk -v a="$e1" -v b="$e2" -v c="$e3" -v x="$q1" -v y="$q2" -v z="$q3" 'function near(u, v, t) { return (u - v <= t + 1e-9 && v - u <= t + 1e-9) }
+       BEGIN { exit !(near(a, 0.46, 0.005) && near(b, 1.6, 0.05) && near(c, 2.6, 0.05) && near(x / a, 0.25, 0.01) && near(y / b, 0.25, 0.01) && near(z / c, 0.25, 0.01)) }'; then
+    pass "manual_treeflx_man_page_errors (NE 10: $e1 $e2 $e3 %, NE 20: $q1 $q2 $q3 %)"
+else fail manual_treeflx_man_page_errors "table NE 10: $e1 $e2 $e3, NE 20: $q1 $q2 $q3"; fi
