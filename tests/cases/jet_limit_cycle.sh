@@ -121,3 +121,10 @@ case "$flat" in *"half-period is **$hp s**"*) pass jet_limit_cycle_page_half_per
 fr=$(awk -F, 'NR > 1 { if ($5 != 0) last = $1; if ($5 == 0 && last != "" && $1 - last >= 1) { n++; if ($4 != ($3 > 0 ? 0.0005 : -0.0005)) k++ } }
     END { printf "%.4f over %d rows", k / n, n }' "$T/j.csv")
 case "$flat" in *"($fr, against 0.0956"*) pass jet_limit_cycle_page_noise_fraction ;; *) fail jet_limit_cycle_page_noise_fraction "run: $fr" ;; esac
+lag=$(awk -F, 'NR > 1 && $1 + 0 <= 0.151 { printf "%s%g", n++ ? " " : "", $4 / 1e-4 }' "$T/j.csv")
+hand=$(awk 'BEGIN { for (i = 0; i <= 3; ++i) { v = 5 * (1 - exp(-i)); printf "%s%d", i ? " " : "", int(v + 0.5) } }')
+case "$flat" in *"0, then 3, 4 and 5·10⁻⁴ rad/s at t = 0.05, 0.1 and 0.15 s"*)
+    if [ "$lag" = "0 3 4 5" ] && [ "$hand" = "0 3 4 5" ]; then pass "jet_limit_cycle_page_lag_levels (run $lag, hand $hand, x 1e-4)"
+    else fail jet_limit_cycle_page_lag_levels "run $lag, hand $hand (x 1e-4 rad/s)"; fi ;;
+    *) fail jet_limit_cycle_page_lag_levels "the page's lag sentence is not there" ;;
+esac
