@@ -51,3 +51,9 @@ if "$BIN/treetops" pend_lin.dat > lin.log 2>&1; then
     if grep -q "warning: ACTUATOR 1 field ID: no CONNECT feeds A1" lin.log; then pass manual_outputs_lin_warning
     else fail manual_outputs_lin_warning "no warning about the undriven A1: $(head -2 lin.log)"; fi
 else fail manual_outputs_lin_runs "$(tail -1 lin.log)"; fi
+# the listing's sections in the order the page gives
+"$BIN/treetops" "$TOP/data/attitude_control.dat" -o ac > /dev/null 2>&1
+got=$(grep -xE 'DECK ECHO|MODEL SUMMARY|DERIVED MODEL DATA|CONTROLLER|TIME HISTORIES' ac.out | tr '\n' ',')
+if [ "$got" = "DECK ECHO,MODEL SUMMARY,DERIVED MODEL DATA,CONTROLLER,TIME HISTORIES," ] && _flat < "$P" | grep -qF "(DECK ECHO, with line numbers)"; then
+    pass manual_outputs_listing_sections
+else fail manual_outputs_listing_sections "sections: $got"; fi
