@@ -44,7 +44,8 @@ std::string asciiText(std::string s) {
 
 // Axis labels to four digits of the axis span, so that a middle value of
 // 1.9e-07 on a ±0.5 axis reads 0, and 1000000.5 on an axis 1 wide keeps its
-// last digit (at most 8 digits: the label field is 10 columns).
+// last digit (at most 8 digits, and never more than the 10 columns of the
+// label field).
 std::string axisNumber(double v, double span) {
     if (!(span > 0) || !std::isfinite(span) || !std::isfinite(v)) return fmt::format("{:.4g}", v);
     const int quantum = static_cast<int>(std::floor(std::log10(span))) - 3;
@@ -52,7 +53,17 @@ std::string axisNumber(double v, double span) {
     v = std::round(v / q) * q;
     if (v == 0) return "0";
     const int lead = static_cast<int>(std::floor(std::log10(std::abs(v))));
-    return fmt::format("{:.{}g}", v, std::clamp(lead - quantum + 1, 1, 8));
+    // a short exponent, and fewer digits when the label would still not fit
+    // its field, so that every row of the panel keeps its border in place
+    std::string s;
+    for (int digits = std::clamp(lead - quantum + 1, 1, 8); digits >= 1; --digits) {
+        s = fmt::format("{:.{}g}", v, digits);
+        // a one-digit exponent without its leading zero: e-05 → e-5
+        if (const size_t e = s.find('e'); e != std::string::npos && e + 2 < s.size() && s[e + 2] == '0' && e + 3 < s.size())
+            s.erase(e + 2, 1);
+        if (static_cast<int>(s.size()) <= kLabel) break;
+    }
+    return s;
 }
 
 struct Grid {

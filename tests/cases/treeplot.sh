@@ -73,6 +73,12 @@ printf 'TIME,ENERGY\n0,-8.609084932144556\n1,-8.60908493214455\n2,-8.60908493214
 "$BIN" "$T/nearflat.csv" ENERGY --ascii > "$T/nearflat.txt" 2>&1
 check treeplot_ascii_near_flat_range "[ \"\$(flat_labels '$T/nearflat.txt')\" = '-7.609 -8.609 -9.609 ' ]" \
     "near-flat axis labels: $(flat_labels "$T/nearflat.txt")"
+# Labels that need an exponent still fit the 10-column field: every row's
+# border stays in column 11, and the three labels differ.
+printf 'TIME,S1\n0,1.23451e-05\n1,1.23459e-05\n2,1.23455e-05\n' > "$T/tiny.csv"
+"$BIN" "$T/tiny.csv" S1 --ascii > "$T/tiny.txt" 2>&1
+check treeplot_ascii_exponent_labels "[ \"\$(flat_labels '$T/tiny.txt')\" = '1.23459e-5 1.23455e-5 1.23451e-5 ' ] && [ \$(grep -E '^ *[-0-9.e+]*\\|' '$T/tiny.txt' | awk 'substr(\$0, 11, 1) != \"|\"' | wc -l) -eq 0 ]" \
+    "labels: $(flat_labels "$T/tiny.txt"); rows: $(grep -E '^ *[-0-9.e+]*\|' "$T/tiny.txt" | cut -c1-12 | head -3 | tr '\n' ';')"
 # A long title and a long note are wrapped within the 80 columns, every word kept.
 long="A title far longer than the eighty columns of a terminal, which treeplot must wrap at a blank"
 "$BIN" "$T/bad.csv" H1.Q1 --ascii --title "$long" > "$T/long.txt" 2>&1
