@@ -3,6 +3,7 @@
 // next to it, both in a private temporary folder; gnuplot writes the picture
 // under a temporary name that is renamed when it succeeds, so a failed run
 // never leaves a half-written file under the final name.
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -109,6 +110,13 @@ std::string scriptText(const Plot& plot, const std::string& data, const std::str
         // a flat curve gets a range of its own instead of one with equal tick labels
         const YRange yr = panelRange(t, p);
         s += yr.flat ? fmt::format("set yrange [{}:{}]\n", yr.lo, yr.hi) : std::string("set autoscale y\n");
+        // a narrow range far from 0 needs more than gnuplot's six digits to
+        // tell its tick labels apart: about two more than the ratio's decades
+        const double mag = std::max(std::abs(yr.lo), std::abs(yr.hi)), span = yr.hi - yr.lo;
+        const int digits = !yr.flat && span > 0 && mag / span > 1e3
+                               ? std::min(12, static_cast<int>(std::ceil(std::log10(mag / span))) + 2)
+                               : 0;
+        s += digits ? fmt::format("set format y \"%.{}g\"\n", digits) : std::string("set format y \"% h\"\n");
         s += "plot ";
         for (size_t k = 0; k < p.columns.size(); ++k, ++col)
             s += fmt::format("{}{} using 1:{} with {} title {}", k ? ", \\\n     " : "",

@@ -118,6 +118,12 @@ if command -v gnuplot > /dev/null; then
     ticks=$(grep -A1 'text-anchor="end"' "$T/flat.svg" | grep -oE '<text>[^<]*</text>' | sed 's/<[^>]*>//g' | grep -v ENERGY)
     check treeplot_svg_flat_ticks "[ \$(echo \"\$ticks\" | wc -l) -ge 3 ] && [ \$(echo \"\$ticks\" | sort | uniq -d | wc -l) -eq 0 ]" \
         "tick labels: $(echo "$ticks" | tr '\n' ' ')"
+    # A narrow range far from 0 (2e-5 of its value): more digits, so its tick labels differ too.
+    printf 'TIME,S1\n0,1.00000\n1,1.00002\n2,1.00001\n' > "$T/narrow.csv"
+    "$BIN" "$T/narrow.csv" S1 -o "$T/narrow.svg" 2> "$T/err"
+    ticks=$(grep -A1 'text-anchor="end"' "$T/narrow.svg" | grep -oE '<text>[^<]*</text>' | sed 's/<[^>]*>//g' | grep -v S1)
+    check treeplot_svg_narrow_ticks "[ \$(echo \"\$ticks\" | wc -l) -ge 3 ] && [ \$(echo \"\$ticks\" | sort | uniq -d | wc -l) -eq 0 ]" \
+        "tick labels: $(echo "$ticks" | tr '\n' ' ')"
     # A long title and note are wrapped onto several lines, all of their text kept.
     "$BIN" "$T/bad.csv" H1.Q1 --title "$long $long" -o "$T/long.svg" 2> "$T/err"
     tl=$(grep -A1 'text-anchor="middle"' "$T/long.svg" | grep -oE '<text>[^<]*</text>' | sed 's/<[^>]*>//g' | sed -n '1,/singular mass matrix/p' | tr '\n' ' ' | sed 's/ $//')
