@@ -128,3 +128,12 @@ case "$flat" in *"0, then 3, 4 and 5·10⁻⁴ rad/s at t = 0.05, 0.1 and 0.15 s
     else fail jet_limit_cycle_page_lag_levels "run $lag, hand $hand (x 1e-4 rad/s)"; fi ;;
     *) fail jet_limit_cycle_page_lag_levels "the page's lag sentence is not there" ;;
 esac
+# the angles at which the jets fire: 0.009025 (one sample past 0.009) and the early ones the page names
+early=$(awk -F, 'NR > 1 && $5 != 0 && p == 0 { a = $2 < 0 ? -$2 : $2; s = sprintf("%.6g", a); if (s != "0.009025" && !(s in seen)) { seen[s] = 1; printf "%s%s", n++ ? " and " : "", s } } { p = $5 }' "$T/j.csv")
+case "$flat" in *"(at |θ| = $early rad)"*) pass "jet_limit_cycle_page_early_firings ($early)" ;;
+    *) fail jet_limit_cycle_page_early_firings "the run fires early at |theta| = $early" ;; esac
+# ENERGY dips to almost 0 in each pulse (the rate passes through 0 halfway)
+emin=$(awk -F, 'NR > 1 && !/^#/ { if (NR == 2 || $7 < m) m = $7 } END { printf "%.3g", m }' "$T/j.csv")
+case "$flat" in *"it dips to almost 0 in each pulse"*)
+    if awk -v e="$emin" 'BEGIN { exit !(e < 1e-3 * 2.5e-5) }'; then pass "jet_limit_cycle_page_energy_dip (min $emin J)"; else fail jet_limit_cycle_page_energy_dip "min ENERGY $emin J"; fi ;;
+    *) fail jet_limit_cycle_page_energy_dip "not on the page" ;; esac
