@@ -11,7 +11,12 @@
 #     4 K(sin(θ0/2)) / √(g/l) (K by the arithmetic-geometric mean, Abramowitz &
 #     Stegun 17.6), the small-angle 2π√(l/g), the energy −m g l cos θ0;
 #   - the arm's numbers (peak elbow angle, the mean angles over the last 4 s,
-#     the energy lost) against its run, rounded as on the page.
+#     the energy lost) against its run, rounded as on the page;
+#   - §7's flexible spacecraft: the treeflx and treetops commands as printed,
+#     the eigenvalue one-liner's output, and the hand formulas of the page,
+#     f = f_c / √(1 − 2 L²/M) for the symmetric and f_c / √(1 − 2 h²/I) for the
+#     antisymmetric modes (momentum conservation with one mode per array), with
+#     L, h and I summed here from the NODE and SHAPE cards treeflx wrote.
 # Prints PASS/FAIL lines.
 set -u
 cd "$(dirname "$0")/../.."
@@ -124,3 +129,56 @@ bound=$(echo "$shown" | sed -n 's/^max |ENERGY-WORK| = \([^ ]*\) J$/\1/p')
 if [ -n "$bound" ] && echo "$got" | awk -v b="$bound" '{ v = $NF == "J" ? $(NF-1) : $NF } END { exit !(v + 0 < 1e-10 && b + 0 < 1e-10) }'; then
     pass "manual_tutorial_energy_minus_work (page $bound J, run: $got)"
 else fail manual_tutorial_energy_minus_work "page shows \"$shown\", the run prints \"$got\""; fi
+
+# ---- the flexible spacecraft of §7 -----------------------------------------------------------
+block_after "$TOP/$TUT" 'Put the beam in a file `array.txt`' > array.txt
+ran=0
+while IFS= read -r cmd; do
+    eval "${cmd#\$ }" > /dev/null 2>&1 && ran=$((ran + 1))
+done < <(grep '^\$ build/treeflx array.txt' "$TOP/$TUT")
+if [ "$ran" -eq 2 ] && [ -s array_plus.dat ] && [ -s array_minus.dat ]; then pass manual_tutorial_craft_treeflx
+else fail manual_tutorial_craft_treeflx "the page's two treeflx commands did not both run ($ran)"; fi
+page_block "$TOP/$TUT" "\$ grep -o 'mode . [0-9.]* Hz' array_plus.dat" > exp_cmodes
+grep -o 'mode . [0-9.]* Hz' array_plus.dat > act_cmodes
+same_block manual_tutorial_craft_modes exp_cmodes act_cmodes
+block_after "$TOP/$TUT" 'Save this as `craft.dat`' > craft.dat
+page_block "$TOP/$TUT" '$ build/treetops craft.dat' > exp_crun
+build/treetops craft.dat > act_crun 2>&1
+same_block manual_tutorial_craft_run exp_crun act_crun
+eigcmd=$(grep "^\$ awk '/^Eigenvalues/" "$TOP/$TUT" | head -1)
+# the lines under the command on the page (page_block's awk -v would read its \n)
+awk 'on && /^```/ { exit } on { print } index($0, "$ awk '"'"'/^Eigenvalues/") == 1 { on = 1 }' "$TOP/$TUT" > exp_ceig
+eval "${eigcmd#\$ }" > act_ceig 2>&1
+same_block manual_tutorial_craft_eigenvalues exp_ceig act_ceig
+# L = Σ m φx and h_l = |Σ m y φx| of mode 1, Σ m (0.5 + y)² and the mass, from array_plus.dat
+read -r L hl Iarm marr < <(awk -F'[, ]+' '
+    /^NODE/ { m[$3] = $7; y[$3] = $5; M += $7; I += $7 * (0.5 + $5) ^ 2 }
+    /^SHAPE/ && $3 == 1 { L += m[$4] * $5; h += m[$4] * y[$4] * $5 }
+    END { printf "%.12g %.12g %.12g %.12g\n", L, (h < 0 ? -h : h), I, M }' array_plus.dat)
+fc1=$(sed -n 's/^\$ treeflx: mode 1 \([^ ]*\) Hz.*/\1/p' array_plus.dat)
+fc2=$(sed -n 's/^\$ treeflx: mode 2 \([^ ]*\) Hz.*/\1/p' array_plus.dat)
+quoted manual_tutorial_craft_L "$TOP/$TUT" "L = 1.912199 kg" 1.912199 "$L"
+quoted manual_tutorial_craft_hl "$TOP/$TUT" "h_l = 5.593344 kg·m" 5.593344 "$hl"
+quoted manual_tutorial_craft_Iarm "$TOP/$TUT" "Σ m_n r_n² = 45.75 kg·m²" 45.75 "$Iarm"
+quoted manual_tutorial_craft_mass "$TOP/$TUT" "the total mass M = 112 kg" 112 "$(awk -v m="$marr" 'BEGIN { print 100 + 2 * m }')"
+h=$(awk -v a="$hl" -v L="$L" 'BEGIN { printf "%.12g", a + 0.5 * L }')
+quoted manual_tutorial_craft_h "$TOP/$TUT" "= 6.549444 kg·m" 6.549444 "$h"
+# formula FC X DEN: FC / sqrt(1 - 2 X² / DEN)
+formula() { awk -v f="$1" -v x="$2" -v d="$3" 'BEGIN { printf "%.12g", f / sqrt(1 - 2 * x * x / d) }'; }
+Mtot=$(awk -v m="$marr" 'BEGIN { print 100 + 2 * m }')
+fs1=$(formula "$fc1" "$L" "$Mtot"); fa1=$(formula "$fc1" "$h" "$(awk -v i="$Iarm" 'BEGIN { print 50 + 2 * i }')")
+fs2=$(formula "$fc2" "$L" "$Mtot"); fa2=$(formula "$fc2" "$h" "$(awk -v i="$Iarm" 'BEGIN { print 40 + 2 * i }')")
+quoted manual_tutorial_craft_formula_sym "$TOP/$TUT" "/ 112) = 0.65577 Hz" 0.65577 "$fs1"
+quoted manual_tutorial_craft_formula_anti "$TOP/$TUT" "/ 141.5) = 1.01042 Hz" 1.01042 "$fa1"
+quoted manual_tutorial_craft_formula_mode2 "$TOP/$TUT" "gives 1.31154 Hz and 2.15069 Hz" 1.31154 "$fs2"
+quoted manual_tutorial_craft_formula_mode2_anti "$TOP/$TUT" "gives 1.31154 Hz and 2.15069 Hz" 2.15069 "$fa2"
+# and the linear model against the formulas, to 1e-6 relative
+lin=$(awk '/^Eigenvalues/ { on = 1 } on && $3 + 0 > 0 && $4 + 0 > 0.01 { printf "%.10g ", $3 / (2 * 3.141592653589793) }' craft.lin)
+i=0
+for ref in "$fs1" "$fa1" "$fs2" "$fa2"; do
+    i=$((i + 1)); got=$(echo "$lin" | awk -v k=$i '{ print $k }')
+    if awk -v g="$got" -v r="$ref" 'BEGIN { d = (g - r) / r; if (d < 0) d = -d; exit !(g != "" && d < 1e-6) }'; then
+        pass "manual_tutorial_craft_linear_vs_formula_$i ($got Hz, formula $ref Hz)"
+    else fail "manual_tutorial_craft_linear_vs_formula_$i" "linear model $got Hz, formula $ref Hz"; fi
+done
+quoted manual_tutorial_craft_fc "$TOP/$TUT" "= 0.633998 Hz / √(1 − 2 · 1.912199²" 0.633998 "$fc1"
