@@ -14,12 +14,14 @@
 #include "core/wizard.hpp"
 #include "deck/format.hpp"
 #include "flex/cards.hpp"
+#include "flex/geometric.hpp"
 
 namespace tt::setup {
 
 namespace {
 
-enum Q { Length, EI, GJ, EA, MassPerLength, Rotary, TipMass, TipInertia, Elements, Modes, Root, Axis, Origin, Zeta };
+enum Q { Length, EI, GJ, EA, MassPerLength, Rotary, TipMass, TipInertia, Elements, Modes, Root, Axis, Origin, Zeta, Yref,
+         KeepRigid, FirstNode };
 
 // The reals of `text` (deck number syntax), or nullopt and why.
 std::optional<std::vector<double>> reals(const std::string& text, std::string& why) {
@@ -89,6 +91,16 @@ const std::vector<BeamQuestion>& beamQuestions() {
          "ORIGIN: position of the root node in the body frame, three values (m); default 0 0 0 (the hinge point)",
          "0 0 0"},
         {"ZETA", "damping ratio of every mode", "ZETA: modal damping ratio on every MODE card; default 0; >= 0", "0"},
+        {"YREF", "reference for the beam's local y axis: auto, or three values",
+         "YREF: the beam's local y axis is the part of this direction (body frame) normal to AXIS; it fixes which "
+         "bending plane EIy and EIz belong to; default auto (body y, or body z for a beam along y); not parallel "
+         "to AXIS", "auto"},
+        {"KEEP RIGID", "keep the zero-frequency rigid-body modes? (yes/no)",
+         "KEEP RIGID: yes also writes the rigid-body modes of a PINNED or FREE beam (0 Hz, as the first modes); "
+         "no leaves them out (the hinge gives those motions); a CLAMPED beam has none; default no", "no"},
+        {"FIRST NODE", "number of the root node",
+         "FIRST NODE: the nodes are numbered FIRST NODE (root) to FIRST NODE + ELEMENTS (tip); default 1; >= 1 "
+         "(node 0 is the body origin)", "1"},
     };
     return q;
 }
@@ -96,7 +108,14 @@ const std::vector<BeamQuestion>& beamQuestions() {
 std::string beamSyntax(int i, const std::string& text) {
     std::string why;
     switch (i) {
-    case Elements: case Modes: return checkInteger(text);
+    case Elements: case Modes: case FirstNode: return checkInteger(text);
+    case KeepRigid: {
+        std::string u = upper(text);
+        return u == "Y" || u == "YES" || u == "N" || u == "NO" ? "" : "expected yes or no, got \"" + text + "\"";
+    }
+    case Yref:
+        if (upper(text) == "AUTO") return "";
+        break;
     case Root: return checkKeyword(text, {"CLAMPED", "FREE", "PINNED"});
     case Axis: parseAxis(text, &why); return why;
     default: break;
@@ -113,6 +132,7 @@ std::string beamSyntax(int i, const std::string& text) {
         if (n == 1 && (*v)[0] != 0) return "expected 0 or six values (IXX IYY IZZ IXY IXZ IYZ)";
         return countProblem(n, {1, 6}, "0 or six values (IXX IYY IZZ IXY IXZ IYZ)");
     case Origin: return countProblem(n, {3}, "three values (X Y Z)");
+    case Yref: return countProblem(n, {3}, "auto or three values (X Y Z)");
     case Zeta:
         if (n == 1 && (*v)[0] < 0) return fmt::format("expected a damping ratio >= 0, got {}", text);
         return countProblem(n, {1}, "one value");
@@ -133,7 +153,9 @@ flex::BeamSpec beamOf(const std::vector<std::string>& answers, double* zeta) {
         std::optional<std::string> a = effective(i, answers[i]);
         if (!a || !beamSyntax(i, *a).empty()) continue;
         std::string why;
-        std::vector<double> v = i == Elements || i == Modes || i == Root || i == Axis ? std::vector<double>{} : *reals(*a, why);
+        bool text = i == Elements || i == Modes || i == Root || i == Axis || i == KeepRigid || i == FirstNode ||
+                    (i == Yref && upper(*a) == "AUTO");
+        std::vector<double> v = text ? std::vector<double>{} : *reals(*a, why);
         switch (i) {
         case Length: s.length = v[0]; break;
         case EI: s.EIy = v[0]; s.EIz = v.size() > 1 ? v[1] : v[0]; break;
@@ -165,6 +187,9 @@ flex::BeamSpec beamOf(const std::vector<std::string>& answers, double* zeta) {
         }
         case Origin: s.origin = {v[0], v[1], v[2]}; break;
         case Zeta: if (zeta) *zeta = v[0]; break;
+        case Yref: s.yref = v.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(v[0], v[1], v[2]); break;
+        case KeepRigid: s.keepRigid = upper(*a)[0] == 'Y'; break;
+        case FirstNode: s.firstNode = *parseInteger(*a); break;
         default: break;
         }
     }
@@ -236,10 +261,148 @@ BeamCards beamCards(const flex::BeamSpec& spec, const flex::BeamModel& model, in
     return out;
 }
 
-void Wizard::flexBeam(int body) {
+void addGeometricCards(BeamCards& cards, const flex::BeamModel& model, int body, const std::vector<int>& loadNodes) {
+    ModelSpec s;
+    flex::addGeometricStiffnessToSpec(flex::beamGeometricStiffness(model, loadNodes), body, s);
+    // The fields of flex::writeFlexCards.
+    for (const GStiffSpec& g : s.gstiff)
+        cards.cards.push_back({"GSTIFF", {std::to_string(g.body), kGsLoadNames[static_cast<int>(g.load)],
+                                          g.node >= 0 ? std::to_string(g.node) : "", std::to_string(g.i),
+                                          std::to_string(g.j), real(g.value)}});
+    // treeflx's header line (setup/treeflx/main.cpp).
+    std::string nodes;
+    for (int n : loadNodes) nodes += fmt::format(" {}", n);
+    cards.comments.push_back(fmt::format("$ treeset beam: geometric stiffness (GSTIFF): inertia loads; unit forces at node(s):{}",
+                                         nodes.empty() ? " none" : nodes));
+}
+
+std::optional<std::vector<int>> loadNodesOf(const std::string& text, int first, int last, std::string* why) {
+    std::string t = trim(text);
+    if (t.empty()) return std::vector<int>{last};
+    if (upper(t) == "NONE") return std::vector<int>{};
+    std::istringstream in(t);
+    std::vector<int> v;
+    for (std::string w; in >> w;) {
+        std::optional<int> n = parseInteger(w);
+        if (!n) {
+            if (why) *why = fmt::format("expected node numbers separated by blanks, or none, got \"{}\"", w);
+            return std::nullopt;
+        }
+        if (*n < first || *n > last) {
+            if (why) *why = fmt::format("node {} is not a node of the beam ({} to {})", *n, first, last);
+            return std::nullopt;
+        }
+        if (std::find(v.begin(), v.end(), *n) != v.end()) {
+            if (why) *why = fmt::format("node {} is given twice", *n);
+            return std::nullopt;
+        }
+        v.push_back(*n);
+    }
+    return v;
+}
+
+namespace {
+
+// "1.0,0.0,0.0" -> the three texts; nullopt unless three reals.
+std::optional<std::vector<std::string>> commaReals(const std::string& text, size_t count) {
+    std::vector<std::string> v;
+    std::stringstream ss(text);
+    for (std::string w; std::getline(ss, w, ',');) {
+        double x = 0;
+        if (parseReal(w, x) != RealStatus::Ok) return std::nullopt;
+        v.push_back(w);
+    }
+    if (v.size() != count) return std::nullopt;
+    return v;
+}
+
+bool allZeroText(const std::vector<std::string>& v) {
+    return std::all_of(v.begin(), v.end(), [](const std::string& w) {
+        double x = 1;
+        parseReal(w, x);
+        return x == 0;
+    });
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& w : v) s += (s.empty() ? "" : " ") + w;
+    return s;
+}
+
+}  // namespace
+
+std::optional<BeamAnswers> beamAnswersOf(const std::vector<std::string>& comments) {
+    // The header of flex::beamHeader, one line per group of inputs, keyed by its first words.
+    std::vector<std::string> body;
+    for (const std::string& c : comments) {
+        for (const char* tag : {"$ treeset beam: ", "$ treeflx: "})
+            if (c.rfind(tag, 0) == 0) body.push_back(c.substr(std::string(tag).size()));
+    }
+    BeamAnswers out;
+    std::vector<std::string>& a = out.answers;
+    a.assign(beamQuestions().size(), "");
+    int seen = 0;
+    for (const std::string& line : body) {
+        std::istringstream in(line);
+        std::vector<std::string> w;
+        for (std::string x; in >> x;) w.push_back(x);
+        if (w.empty()) continue;
+        if (w[0] == "body" && w.size() >= 10 && w[2] == "length" && w[4] == "elements" && w[6] == "bc" && w[8] == "modes") {
+            a[Length] = w[3];
+            a[Elements] = w[5];
+            a[Root] = upper(w[7]);
+            a[Modes] = w[9];
+            a[KeepRigid] = line.find("(rigid kept)") != std::string::npos ? "yes" : "no";
+            seen |= 1;
+        } else if (w[0] == "EIy" && w.size() == 8) {
+            a[EI] = w[1] == w[3] ? w[1] : w[1] + " " + w[3];
+            a[GJ] = w[5];
+            a[EA] = w[7];
+            seen |= 2;
+        } else if (w[0] == "mass/length" && w.size() == 9) {
+            a[MassPerLength] = w[1];
+            std::vector<std::string> r{w[4], w[6], w[8]};
+            a[Rotary] = allZeroText(r) ? "0" : joined(r);
+            seen |= 4;
+        } else if (w[0] == "axis" && w.size() == 9 && w[2] == "yref" && w[4] == "origin") {
+            auto ax = commaReals(w[1], 3), yr = commaReals(w[3], 3), org = commaReals(w[5], 3);
+            if (!ax || !yr || !org) return std::nullopt;
+            a[Axis] = joined(*ax);
+            a[Yref] = allZeroText(*yr) ? "auto" : joined(*yr);
+            a[Origin] = joined(*org);
+            a[FirstNode] = w[8];
+            seen |= 8;
+        } else if (w[0] == "tip" && w.size() == 6) {
+            a[TipMass] = w[2];
+            auto j = commaReals(w[5], 6);
+            if (!j) return std::nullopt;
+            a[TipInertia] = allZeroText(*j) ? "0" : joined(*j);
+            seen |= 16;
+        } else if (w[0] == "zeta" && w.size() == 2) {
+            a[Zeta] = w[1];
+            seen |= 32;
+        } else if (w[0] == "geometric") {
+            out.geometric = true;
+            size_t p = line.find("node(s):");
+            out.loadNodes = p == std::string::npos ? "" : trim(line.substr(p + 8));
+        }
+    }
+    if (seen != 63) return std::nullopt;
+    for (int i = 0; i < static_cast<int>(a.size()); ++i)
+        if (!beamSyntax(i, a[i]).empty()) return std::nullopt;
+    return out;
+}
+
+// The beam questions (defaults: the answers of `previous`, else the
+// questions' own), the modes and frequencies, the confirmation, then the
+// geometric stiffness; the cards (BODY first) and, in `geomOff`, whether the
+// user turned the geometric stiffness off (GEOMSTIF OFF).
+BeamCards Wizard::askBeam(int body, const std::optional<BeamAnswers>& recorded, bool& geomOff) {
     const std::string label = fmt::format("BODY {} beam", body);
     const std::vector<BeamQuestion>& qs = beamQuestions();
     std::vector<std::string> previous;   // the data entered before, when asked again
+    if (recorded) previous = recorded->answers;
     for (;;) {
         std::vector<std::string> answers;
         for (int i = 0; i < static_cast<int>(qs.size()); ++i) {
@@ -249,6 +412,7 @@ void Wizard::flexBeam(int body) {
             q.help = bq.help;
             q.dflt = previous.empty() ? bq.dflt : previous[i];
             if (i == Root) q.choices = {"CLAMPED", "FREE", "PINNED"};
+            if (i == KeepRigid) q.choices = {"yes", "no"};
             std::string what = fmt::format("{} {}", label, bq.name);
             q.check = [i, answers, what](const std::string& a) -> std::string {
                 if (a.empty()) return what + " is required";
@@ -276,7 +440,7 @@ void Wizard::flexBeam(int body) {
                             model.nodeIds.front(), model.nodeIds.back(), formatReal(mass), model.modes.size(),
                             model.modes.size() == 1 ? "" : "s"));
         for (size_t l = 0; l < model.modes.size(); ++l)
-            ui_.say(fmt::format("  mode {}: {:.6g} Hz", l + 1, model.modes[l].freqHz));
+            ui_.say(fmt::format("  mode {}: {:.6g} Hz{}", l + 1, model.modes[l].freqHz, model.modes[l].rigid ? " (rigid)" : ""));
         if (static_cast<int>(model.modes.size()) < spec.modes)
             ui_.say(fmt::format("  (only {} of the {} modes asked for exist in this model)", model.modes.size(), spec.modes));
         if (!askYesNo(ui_, fmt::format("{}: write the cards of these modes into the deck? (no: enter the data again)", label),
@@ -286,16 +450,101 @@ void Wizard::flexBeam(int body) {
             continue;
         }
         BeamCards cards = beamCards(spec, model, body, zeta);
-        int firstNode = -1;
-        for (auto& [name, fields] : cards.cards) {
-            int at = doc_.add(makeCard(name, fields));
-            if (name == "NODE" && firstNode < 0) firstNode = at;
-        }
-        for (size_t k = 0; firstNode >= 0 && k < cards.comments.size(); ++k)
-            doc_.insert(firstNode + static_cast<int>(k), makeComment(cards.comments[k]));
-        checkUnit();
-        return;
+        // Geometric stiffness (treeflx --geometric, manual/geometric-stiffness.md).
+        geomOff = false;
+        if (!askYesNo(ui_, fmt::format("{}: add its geometric stiffness (GSTIFF cards, treeflx --geometric)?", label),
+                      recorded && recorded->geometric,
+                      "yes: GSTIFF cards of the modal geometric stiffness for the body's inertia loads and for unit "
+                      "forces at chosen nodes: the stiffening of a spinning or accelerating beam (Southwell), which "
+                      "the conventional modal model leaves out; no: none"))
+            return cards;
+        const int first = model.nodeIds.front(), last = model.nodeIds.back();
+        Question n;
+        n.prompt = fmt::format("{} GSTIFF NODES: nodes that get point-load matrices (unit forces), or none", label);
+        n.help = fmt::format("GSTIFF NODES: node numbers {} to {} separated by blanks, or none; at these nodes the "
+                             "forces from outside the body (hinges of child bodies, springs, actuators) stiffen it; "
+                             "default the tip node ({})", first, last, last);
+        std::string old = recorded && recorded->geometric ? recorded->loadNodes : "";
+        n.dflt = loadNodesOf(old, first, last) ? old : "";
+        n.shown = n.dflt.empty() ? std::to_string(last) : "";
+        n.check = [first, last](const std::string& a) {
+            std::string why;
+            loadNodesOf(a, first, last, &why);
+            return why;
+        };
+        addGeometricCards(cards, model, body, *loadNodesOf(ask(ui_, n), first, last));
+        Question on = fieldQuestion(fmt::format("GEOMSTIF {}", body), "GEOMSTIF", 1, 0, std::string("ON"));
+        on.prompt = fmt::format("GEOMSTIF {}: geometric stiffness ON, or OFF (the conventional model, the cards kept)", body);
+        geomOff = upper(ask(ui_, on)) == "OFF";
+        return cards;
     }
+}
+
+// The cards of a beam into the deck: the cards, then the comment lines right
+// before the first NODE card; GEOMSTIF OFF when asked for.
+void Wizard::writeBeam(const BeamCards& cards, int body, bool geomOff, bool withBody) {
+    int firstNode = -1;
+    for (const auto& [name, fields] : cards.cards) {
+        if (name == "BODY" && !withBody) continue;
+        int at = doc_.add(makeCard(name, fields));
+        if (name == "NODE" && firstNode < 0) firstNode = at;
+    }
+    for (size_t k = 0; firstNode >= 0 && k < cards.comments.size(); ++k)
+        doc_.insert(firstNode + static_cast<int>(k), makeComment(cards.comments[k]));
+    if (geomOff) doc_.add(makeCard("GEOMSTIF", {std::to_string(body), "OFF"}));
+}
+
+void Wizard::flexBeam(int body) {
+    bool geomOff = false;
+    BeamCards cards = askBeam(body, std::nullopt, geomOff);
+    writeBeam(cards, body, geomOff, true);
+    checkUnit();
+}
+
+namespace {
+
+bool bodyCard(const Item& it, int body, std::initializer_list<const char*> names) {
+    if (!it.isCard() || it.fields.empty() || parseInteger(it.fields[0]) != body) return false;
+    return std::any_of(names.begin(), names.end(), [&](const char* n) { return it.name == n; });
+}
+
+}  // namespace
+
+std::optional<BeamAnswers> Wizard::beamOfBody(int body, int* headerAt, int* headerLines) const {
+    const std::vector<Item>& items = doc_.items();
+    for (int i = 0; i < static_cast<int>(items.size()); ++i) {
+        if (!bodyCard(items[i], body, {"NODE"})) continue;
+        int b = i;
+        while (b > 0 && items[b - 1].kind == Item::Kind::Comment &&
+               (items[b - 1].text.rfind("$ treeset beam: ", 0) == 0 || items[b - 1].text.rfind("$ treeflx: ", 0) == 0))
+            --b;
+        std::vector<std::string> lines;
+        for (int k = b; k < i; ++k) lines.push_back(items[k].text);
+        if (headerAt) *headerAt = b;
+        if (headerLines) *headerLines = i - b;
+        std::optional<BeamAnswers> a = beamAnswersOf(lines);
+        // The header must describe this body.
+        if (a && lines.size() > 1 && lines[1].find(fmt::format(": body {} ", body)) == std::string::npos) return std::nullopt;
+        return a;
+    }
+    return std::nullopt;
+}
+
+bool Wizard::recomputeBeam(int body) {
+    int at = -1, count = 0;
+    std::optional<BeamAnswers> recorded = beamOfBody(body, &at, &count);
+    if (!recorded) return false;
+    doc_.beginUnit();
+    bool geomOff = false;
+    BeamCards cards = askBeam(body, recorded, geomOff);
+    // Out with the old beam: its comment lines, its NODE, MODE, SHAPE, MSTIFF
+    // and GSTIFF cards and its GEOMSTIF card (the other cards stay).
+    for (int k = 0; k < count; ++k) doc_.erase(at);
+    for (int i = static_cast<int>(doc_.items().size()) - 1; i >= 0; --i)
+        if (bodyCard(doc_.items()[i], body, {"NODE", "MODE", "SHAPE", "MSTIFF", "GSTIFF", "GEOMSTIF"})) doc_.erase(i);
+    writeBeam(cards, body, geomOff, false);
+    checkUnit();
+    return true;
 }
 
 }  // namespace tt::setup

@@ -3,6 +3,7 @@
 // tt::flex::checkSpec's messages in the words of the questions. UI-free, so
 // that the unit tests reach every piece.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 #include "flex/beam.hpp"
@@ -20,7 +21,8 @@ struct BeamQuestion {
 };
 
 // In the order asked: LENGTH, EI, GJ, EA, MASS/LENGTH, ROTARY, TIP MASS,
-// TIP INERTIA, ELEMENTS, MODES, ROOT, AXIS, ORIGIN, ZETA.
+// TIP INERTIA, ELEMENTS, MODES, ROOT, AXIS, ORIGIN, ZETA, YREF, KEEP RIGID,
+// FIRST NODE (treeflx's options, setup/treeflx/main.cpp).
 const std::vector<BeamQuestion>& beamQuestions();
 
 // The syntax of answer `text` to question i ("" when it parses).
@@ -44,5 +46,28 @@ struct BeamCards {
     std::vector<std::pair<std::string, std::vector<std::string>>> cards;   // name, field texts
 };
 BeamCards beamCards(const flex::BeamSpec& spec, const flex::BeamModel& model, int body, double zeta);
+
+// Adds the GSTIFF cards of treeflx --geometric --gstiff-nodes (flex::
+// beamGeometricStiffness, flex::addGeometricStiffnessToSpec: the inertia loads
+// and unit forces at `loadNodes`) and treeflx's comment line saying so.
+void addGeometricCards(BeamCards& cards, const flex::BeamModel& model, int body, const std::vector<int>& loadNodes);
+
+// Everything a guided beam was made from: the answers to beamQuestions() and
+// the geometric-stiffness answers. The comment lines written with the cards
+// record all of it, so that the beam can be computed again (Wizard::recomputeBeam).
+struct BeamAnswers {
+    std::vector<std::string> answers;   // one per question of beamQuestions()
+    bool geometric = false;             // GSTIFF cards (treeflx --geometric)
+    std::string loadNodes;              // point-load nodes, blank-separated, or "none"
+};
+
+// The answers recorded in the comment lines of a beam ("$ treeset beam: ..."
+// or treeflx's "$ treeflx: ..." header, flex::beamHeader); nullopt when the
+// lines are not a complete header.
+std::optional<BeamAnswers> beamAnswersOf(const std::vector<std::string>& comments);
+
+// The point-load nodes of answer `text` ("" = the tip node, "none" = none) for
+// a beam of nodes first..last; nullopt and `why` when it is no such list.
+std::optional<std::vector<int>> loadNodesOf(const std::string& text, int first, int last, std::string* why = nullptr);
 
 }  // namespace tt::setup

@@ -14,7 +14,7 @@ enum class Kind { Int, Real, Keyword, Ref, Text };
 
 // What a reference field names; `refField` on the FieldInfo says which field
 // of the same card holds the body or hinge it belongs to.
-enum class Ref { None, Body, BodyOrZero, FlexBody, Node, Hinge, Dof, Func, Mode, Signal, Input, Actuator, Block, User };
+enum class Ref { None, Body, BodyOrZero, FlexBody, Node, Hinge, Dof, Func, Mode, Signal, Input, Actuator, Block, User, Sensor };
 
 struct FieldInfo {
     const char* name = "";
@@ -42,6 +42,9 @@ struct CardInfo {
     std::vector<FieldInfo> fields;   // fixed fields; longer cards repeat `tail`
     std::optional<FieldInfo> tail = {};
     bool isText = false;             // TITLE, INCLUDE, USERLIB
+    // An extension card (manual/deck-reference.md §9): each answer is also
+    // checked by the simulation's own checks on the card (Wizard::simCheck).
+    bool extension = false;
 };
 
 const std::vector<CardInfo>& catalogue();

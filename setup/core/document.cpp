@@ -218,6 +218,39 @@ std::vector<Diagnostic> Document::problemsAt(const std::vector<int>& wanted) con
     return out;
 }
 
+std::vector<std::string> Document::fieldErrors(const Item& card, int field, int index) const {
+    Document probe(*this);
+    Item c = card;
+    if (static_cast<int>(c.fields.size()) <= field) c.fields.resize(field + 1);
+    int at = index >= 0 && index < static_cast<int>(items_.size()) ? index : probe.add(c);
+    if (index >= 0) probe.items_[at] = c;
+    // A comment first, so that nothing missing from the whole deck is at the card.
+    probe.items_.insert(probe.items_.begin(), makeComment("$"));
+    ++at;
+    Diagnostics ignored;
+    DeckPtr d = probe.deck(ignored);
+    int item = 0;
+    SourceLoc loc;
+    bool found = false;
+    for (const Card& k : d->cards) {
+        if (k.file != 0) continue;
+        while (item < static_cast<int>(probe.items_.size()) && !probe.items_[item].isCard()) ++item;
+        if (item == at && field < static_cast<int>(k.fields.size())) {
+            loc = k.fields[field].loc;
+            found = true;
+            break;
+        }
+        ++item;
+    }
+    std::vector<std::string> out;
+    if (!found) return out;
+    Diagnostics diags = probe.checkNow();
+    for (const Diagnostic& g : diags.all())
+        if (g.severity == Severity::Error && g.loc.file == loc.file && g.loc.line == loc.line && g.loc.column == loc.column)
+            out.push_back(g.message);
+    return out;
+}
+
 std::string Document::text() const {
     Diagnostics ignored;
     return writeDeck(*deck(ignored));

@@ -69,6 +69,10 @@ public:
     // The diagnostics of checkNow() located at the given items (and, for an
     // INCLUDE item, in the files it reads).
     std::vector<Diagnostic> problemsAt(const std::vector<int>& items) const;
+    // The errors of checkNow() located at field `field` of the card `card`,
+    // were it at item `index` (replacing the item there) or, with index -1,
+    // added to the deck: the simulation's own checks on one answer.
+    std::vector<std::string> fieldErrors(const Item& card, int field, int index = -1) const;
     std::string text() const;                     // writeDeck of deck()
     std::vector<CardEntry> listing() const;       // every card, included ones read-only
     int cardCount(const std::string& name) const;

@@ -186,6 +186,7 @@ bool Context::exists(Ref ref, int id, int owner) const {
     case Ref::Func: return findFunc(spec, id) != nullptr;
     case Ref::Mode: return id >= 1 && id <= modeCount(spec, owner);
     case Ref::Actuator: return findActuator(spec, id) != nullptr;
+    case Ref::Sensor: return std::any_of(spec.sensors.begin(), spec.sensors.end(), [id](const SensorSpec& s) { return s.id == id; });
     case Ref::Block: return findBlock(spec, id).has_value();
     case Ref::User: return findUser(spec, id) != nullptr;
     default: return true;
@@ -205,6 +206,7 @@ std::string Context::list(Ref ref, int owner) const {
     case Ref::Mode: for (int i = 1; i <= modeCount(spec, owner); ++i) v.push_back(std::to_string(i)); break;
     case Ref::Func: ints(funcs()); break;
     case Ref::Actuator: for (const ActuatorSpec& a : spec.actuators) v.push_back(std::to_string(a.id)); break;
+    case Ref::Sensor: for (const SensorSpec& x : spec.sensors) v.push_back(std::to_string(x.id)); break;
     case Ref::User: for (const UserSpec& u : spec.users) v.push_back(std::to_string(u.id)); break;
     case Ref::Signal: v = signals(); break;
     case Ref::Input: v = inputs(); break;
@@ -227,6 +229,7 @@ const char* refNoun(Ref r) {
     case Ref::Func: return "function";
     case Ref::Mode: return "mode";
     case Ref::Actuator: return "actuator";
+    case Ref::Sensor: return "sensor";
     case Ref::Block: return "block";
     case Ref::User: return "USER block";
     default: return "item";

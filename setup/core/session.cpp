@@ -246,7 +246,15 @@ bool Session::command(const std::string& line) {
         else if (!cardInfo(doc_.items()[i].name)) ui_.error("no questions for card " + doc_.items()[i].name);
         else {
             Item old = doc_.items()[i];
-            doc_.replace(i, w.askCard(old.name, &old));
+            bool flex = old.name == "BODY" && old.fields.size() > 1 && upper(old.fields[1]) == "FLEX";
+            int body = flex ? parseInteger(old.fields[0]).value_or(-1) : -1;
+            if (body > 0 && w.beamOfBody(body) &&
+                askYesNo(ui_, fmt::format("BODY {} is a beam made by treeset or treeflx: change the beam data and compute "
+                                          "its cards again?", body), true,
+                         "yes: the beam questions again, the recorded data as defaults; the body's NODE, MODE, SHAPE "
+                         "and GSTIFF cards are replaced by the new ones; no: edit the BODY card itself"))
+                w.recomputeBeam(body);
+            else doc_.replace(i, w.askCard(old.name, &old, i));
         }
         w.checkUnit();
     } else if (cmd == "RUN") {

@@ -100,7 +100,31 @@ std::string Wizard::field(const std::string& label, const std::string& card, int
     return ask(ui_, q);
 }
 
-Item Wizard::askCard(const std::string& name, const Item* old) {
+Validator Wizard::simCheck(const std::string& name, const std::vector<std::string>& sofar, int i,
+                           const std::vector<std::string>& rest, int index) const {
+    const Document* doc = &doc_;
+    return [doc, name, sofar, i, rest, index](const std::string& a) -> std::string {
+        Item card{Item::Kind::Card, name, "", sofar};
+        card.fields.resize(i);
+        card.fields.push_back(a);
+        card.fields.insert(card.fields.end(), rest.begin(), rest.end());
+        std::vector<std::string> why = doc->fieldErrors(card, i, index);
+        return why.empty() ? "" : why.front();
+    };
+}
+
+std::string Wizard::extField(const std::string& label, const std::string& card, int i, const std::vector<std::string>& sofar,
+                             std::optional<std::string> dflt) {
+    Question q = fieldQuestion(label, card, i, i > 0 && !sofar.empty() ? toInt(sofar[0]) : 0, std::move(dflt));
+    Validator base = q.check, sim = simCheck(card, sofar, i);
+    q.check = [base, sim](const std::string& a) {
+        std::string why = base(a);
+        return why.empty() ? sim(a) : why;
+    };
+    return ask(ui_, q);
+}
+
+Item Wizard::askCard(const std::string& name, const Item* old, int index) {
     const CardInfo* info = cardInfo(name);
     if (info->isText) {
         Question q{fmt::format("{}: {}", name, info->meaning), info->meaning, old ? old->text : "", {},
@@ -119,8 +143,18 @@ Item Wizard::askCard(const std::string& name, const Item* old) {
         int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
         std::optional<std::string> d;
         if (old) d = i < static_cast<int>(old->fields.size()) ? old->fields[i] : "";
-        std::string a = field(label, name, i, owner, d, false);
-        v.push_back(a);
+        Question q = fieldQuestion(label, name, i, owner, d, false);
+        if (info->extension) {
+            // The simulation's checks on the card: the answers so far, the old values after.
+            std::vector<std::string> rest;
+            if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());
+            Validator base = q.check, sim = simCheck(name, v, i, rest, old ? index : -1);
+            q.check = [base, sim](const std::string& a) {
+                std::string why = base(a);
+                return why.empty() ? sim(a) : why;
+            };
+        }
+        v.push_back(ask(ui_, q));
     }
     return makeCard(name, v);
 }
@@ -283,6 +317,15 @@ void Wizard::flexInclude(int id) {
     std::string path = ask(ui_, q);
     if (!hasBody) doc_.add(makeCard("BODY", {str(id), "FLEX"}));
     doc_.add(makeTextCard("INCLUDE", path));
+    // GSTIFF cards in the file (treeflx --geometric): on, or off for comparison.
+    ModelSpec s = doc_.spec();
+    if (std::any_of(s.gstiff.begin(), s.gstiff.end(), [id](const GStiffSpec& g) { return g.body == id; }) &&
+        std::none_of(s.geomstif.begin(), s.geomstif.end(), [id](const GeomStiffSpec& g) { return g.body == id; })) {
+        Question on = fieldQuestion("GEOMSTIF " + str(id), "GEOMSTIF", 1, 0, std::string("ON"));
+        on.prompt = fmt::format("GEOMSTIF {}: the file has GSTIFF cards: geometric stiffness ON, or OFF (the "
+                                "conventional model, the cards kept)", id);
+        if (upper(ask(ui_, on)) == "OFF") doc_.add(makeCard("GEOMSTIF", {str(id), "OFF"}));
+    }
     checkUnit();
 }
 
@@ -521,7 +564,46 @@ void Wizard::sensors() {
         v[9] = field(l, "SENSOR", 9);
         v[10] = field(l, "SENSOR", 10);
         add(makeCard("SENSOR", v));
+        sensorExtensions(id);
     }
+}
+
+// Noise, quantization and bandwidth of a sensor (deck reference §9): each a
+// card of its own, asked field by field and checked by the simulation's checks.
+void Wizard::sensorExtensions(int id) {
+    std::string l = "SENSOR " + str(id);
+    if (!askYesNo(ui_, l + ": noise, quantization or a lag (SNOISE, SQUANT, SLAG)?", false,
+                  "yes: asks for each of them (deck reference section 9); no: an ideal sensor, S = GAIN*measurement + BIAS"))
+        return;
+    struct Ext { const char* card; const char* question; const char* help; int nfields; };
+    const Ext exts[] = {
+        {"SNOISE", "white noise on the output, drawn every DT and held (SNOISE)?",
+         "SNOISE: S gains SIGMA*n_k, n_k Gaussian, a new value every DT, reproducible from SEED", 4},
+        {"SQUANT", "output quantized to multiples of STEP (SQUANT)?",
+         "SQUANT: S = STEP*round(v/STEP), the last stage after GAIN, BIAS and noise", 2},
+        {"SLAG", "first-order lag of the measurement, time constant TAU (SLAG)?",
+         "SLAG: TAU*x' = m - x before GAIN and BIAS; one more state S<id>.L", 3},
+    };
+    for (const Ext& e : exts) {
+        if (!askYesNo(ui_, fmt::format("{} {}: {}", e.card, id, e.question), false, e.help)) continue;
+        std::vector<std::string> v{str(id)};
+        std::string label = fmt::format("{} {}", e.card, id);
+        for (int i = 1; i < e.nfields; ++i) v.push_back(extField(label, e.card, i, v));
+        add(makeCard(e.card, v));
+    }
+}
+
+// On/off logic of a JET with a thrust (LIMIT > 0): one JETLOGIC card.
+void Wizard::jetLogic(int id) {
+    std::string l = "ACTUATOR " + str(id);
+    if (!askYesNo(ui_, l + ": on/off jet logic, fires +-LIMIT above a threshold (JETLOGIC)?", false,
+                  "yes: the JET becomes an on/off thruster sampled every PERIOD (deck reference section 9); "
+                  "no: a proportional jet, clamp(GAIN*command, +-LIMIT)"))
+        return;
+    std::vector<std::string> v{str(id)};
+    std::string label = "JETLOGIC " + str(id);
+    for (int i = 1; i < 5; ++i) v.push_back(extField(label, "JETLOGIC", i, v));
+    add(makeCard("JETLOGIC", v));
 }
 
 void Wizard::actuators() {
@@ -553,6 +635,8 @@ void Wizard::actuators() {
         v[10] = field(l, "ACTUATOR", 10);
         if (type == "HYDR" || type == "WHEEL") v[11] = field(l, "ACTUATOR", 11, 0, {}, type == "WHEEL");
         add(makeCard("ACTUATOR", v));
+        double limit = 0;
+        if (type == "JET" && parseReal(v[10], limit) == RealStatus::Ok && limit > 0) jetLogic(id);
         if (type == "WHEEL" && askYesNo(ui_, l + ": initial spin rate (WINIT)?", false))
             add(makeCard("WINIT", {str(id), field("WINIT " + str(id), "WINIT", 1, 0, {}, true)}));
     }

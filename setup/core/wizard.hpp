@@ -7,6 +7,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include "core/beam.hpp"
 #include "core/catalogue.hpp"
 #include "core/document.hpp"
 #include "core/question.hpp"
@@ -29,7 +30,7 @@ public:
 
     // Every field of a card, in order (the editor's "add" and "edit"):
     // `old` gives the defaults when editing.
-    Item askCard(const std::string& name, const Item* old = nullptr);
+    Item askCard(const std::string& name, const Item* old = nullptr, int index = -1);
 
     // One function generator (also used inline by prescribed motion).
     void askFunc(int id);
@@ -45,6 +46,19 @@ public:
     // A FLEX body from a uniform beam (core/beam.cpp): the beam questions,
     // the frequencies, then BODY, NODE, MODE and SHAPE cards in the deck.
     void flexBeam(int body);
+    // The beam data recorded with the cards of FLEX body `body` (the comment
+    // lines before its first NODE card, core/beam.hpp beamAnswersOf); the
+    // header's first item and line count in headerAt, headerLines.
+    std::optional<BeamAnswers> beamOfBody(int body, int* headerAt = nullptr, int* headerLines = nullptr) const;
+    // Editing a beam: the beam questions again, the recorded answers as
+    // defaults; the body's old NODE, MODE, SHAPE, GSTIFF (and GEOMSTIF) cards
+    // and comment lines are replaced by the new ones. false when the body has
+    // no recorded beam data.
+    bool recomputeBeam(int body);
+
+    // SNOISE, SQUANT and SLAG of a sensor; JETLOGIC of a JET (extensions).
+    void sensorExtensions(int sensor);
+    void jetLogic(int actuator);
 
 private:
     void title();
@@ -64,6 +78,15 @@ private:
     void linear();
     void gravityAndModes();
     void flexInclude(int body);
+    BeamCards askBeam(int body, const std::optional<BeamAnswers>& recorded, bool& geomOff);
+    void writeBeam(const BeamCards& cards, int body, bool geomOff, bool withBody);
+    // One field of an extension card, checked also by the simulation's own
+    // checks on the card (`sofar`: its fields before field i).
+    std::string extField(const std::string& label, const std::string& card, int i, const std::vector<std::string>& sofar,
+                         std::optional<std::string> dflt = {});
+    // The validator of field i of card `name` by the simulation's checks.
+    Validator simCheck(const std::string& name, const std::vector<std::string>& sofar, int i,
+                       const std::vector<std::string>& rest = {}, int index = -1) const;
     void userBlock();
     int add(Item card);   // doc_.add, then checkUnit()
 

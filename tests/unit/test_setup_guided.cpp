@@ -96,8 +96,9 @@ TEST_CASE("beam: each answer is checked by flex::checkSpec with the answers so f
 
 TEST_CASE("beam: the guided FLEX body writes the modes of a clamped beam (Euler-Bernoulli frequencies)") {
     Document doc(tempDeck("beam.dat"));
-    // ID, TYPE FLEX, beam; L 2, EI 1e4, GJ 5e3, EA 1e7, m 1.5; ELEMENTS 0 refused, then 20; 3 modes; defaults; yes.
-    Script ui{"", "FLEX", "", "2", "1e4", "5e3", "1e7", "1.5", "", "", "", "0", "20", "3", "", "", "", "", ""};
+    // ID, TYPE FLEX, beam; L 2, EI 1e4, GJ 5e3, EA 1e7, m 1.5; ELEMENTS 0 refused, then 20; 3 modes; defaults; yes;
+    // no geometric stiffness.
+    Script ui{"", "FLEX", "", "2", "1e4", "5e3", "1e7", "1.5", "", "", "", "0", "20", "3", "", "", "", "", "", "", "", "", ""};
     ui.answers.push_front("1");   // number of bodies
     Wizard(doc, ui).section(Section::Bodies);
     CHECK(ui.answers.empty());
@@ -118,7 +119,8 @@ TEST_CASE("beam: the guided FLEX body writes the modes of a clamped beam (Euler-
     CHECK(mass == doctest::Approx(3.0));
     // The frequencies are shown before the question whether to write them.
     CHECK(contains(ui.said, "  mode 1: "));
-    CHECK(ui.asked.back().prompt.find("write the cards of these modes") != std::string::npos);
+    CHECK(ui.asked[ui.asked.size() - 2].prompt.find("write the cards of these modes") != std::string::npos);
+    CHECK(ui.asked.back().prompt.find("geometric stiffness (GSTIFF cards") != std::string::npos);
     // Comments with the inputs come right before the first NODE card.
     const std::vector<Item>& items = doc.items();
     REQUIRE(items.size() > 3);
@@ -133,13 +135,13 @@ TEST_CASE("beam: the guided FLEX body writes the modes of a clamped beam (Euler-
 
 TEST_CASE("beam: no after the frequencies asks again, the answers given as defaults") {
     Document doc(tempDeck("again.dat"));
-    Script ui{"1", "", "FLEX", "beam", "2", "1e4", "5e3", "1e7", "1.5", "", "", "", "2", "3", "", "", "", "", "no",
-              "", "", "", "", "", "", "", "", "", "2", "", "", "", "", "yes"};
+    Script ui{"1", "", "FLEX", "beam", "2", "1e4", "5e3", "1e7", "1.5", "", "", "", "2", "3", "", "", "", "", "", "", "",
+              "no", "", "", "", "", "", "", "", "", "", "2", "", "", "", "", "", "", "", "yes", ""};
     Wizard(doc, ui).section(Section::Bodies);
     CHECK(ui.answers.empty());
-    REQUIRE(ui.asked.size() > 20);
-    CHECK(ui.asked[19].prompt.rfind("BODY 1 beam LENGTH", 0) == 0);
-    CHECK(ui.asked[19].display() == "2");
+    REQUIRE(ui.asked.size() > 23);
+    CHECK(ui.asked[22].prompt.rfind("BODY 1 beam LENGTH", 0) == 0);
+    CHECK(ui.asked[22].display() == "2");
     CHECK(doc.spec().modes.size() == 2);
 }
 
