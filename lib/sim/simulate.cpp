@@ -637,6 +637,8 @@ History simulate(const ModelSpec& spec, const Model& m, const std::function<void
                 gsl_odeiv2_step_reset(g.step);
                 h = std::min(rs.step, h > 0 ? h : rs.step);
             }
+            // between print times too, so that a long print interval still shows progress
+            if (progress) progress((t - rs.t0) / (rs.tf - rs.t0));
         }
         if (!record(tPrint)) {
             fail(plant.failure);

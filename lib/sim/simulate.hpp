@@ -132,7 +132,8 @@ struct StateHook {
 };
 
 // Integrates from T0 to TF, recording a row at every print time. Progress is
-// reported through `progress` (fraction done) when given.
+// reported through `progress` (fraction done) when given: after every
+// integration step and at every print time.
 History simulate(const ModelSpec& spec, const Model& m, const std::function<void(double)>& progress = {},
                  const StateHook& hook = {});
 

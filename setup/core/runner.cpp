@@ -19,8 +19,8 @@ namespace tt::setup {
 
 namespace {
 
-// "[####      ]  42%" at the start of `s`: the percentage, or -1.
-int progressBar(const std::string& s) {
+// "[####      ]  42.3%" (or "  42%") at the start of `s`: the percentage, or -1.
+double progressBar(const std::string& s) {
     if (s.size() < 4 || s[0] != '[' || s.back() != '%') return -1;
     size_t close = s.find(']');
     if (close == std::string::npos) return -1;
@@ -30,9 +30,12 @@ int progressBar(const std::string& s) {
     size_t b = num.find_first_not_of(' ');
     if (b == std::string::npos) return -1;
     num = num.substr(b);
-    if (num.empty() || num.size() > 3 || !std::all_of(num.begin(), num.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    size_t dot = num.find('.');
+    std::string whole = num.substr(0, dot), tenths = dot == std::string::npos ? "" : num.substr(dot + 1);
+    auto digits = [](const std::string& d) { return std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; }); };
+    if (whole.empty() || whole.size() > 3 || !digits(whole) || (dot != std::string::npos && (tenths.empty() || tenths.size() > 3 || !digits(tenths))))
         return -1;
-    return std::atoi(num.c_str());
+    return std::atof(num.c_str());
 }
 
 std::string prefixOf(const std::string& deck) {
@@ -64,9 +67,9 @@ void RunOutput::feed(const std::string& bytes) {
         }
         partial += c;
         if (c == '%' && partial[0] == '[') {
-            int pct = progressBar(partial);
+            double pct = progressBar(partial);
             if (pct >= 0) {
-                fraction = std::min(100, pct) / 100.0;
+                fraction = std::min(100.0, pct) / 100.0;
                 partial.clear();
             }
         }
@@ -263,7 +266,7 @@ std::string Run::progress() const {
     std::string e = fmt::format("{:.1f} s elapsed", elapsed());
     if (out_.fraction < 0 || !(tf_ > t0_)) return e;
     double t = t0_ + out_.fraction * (tf_ - t0_);
-    return fmt::format("t = {:.6g} of {:.6g} s ({:.0f}%), {}", t, tf_, out_.fraction * 100, e);
+    return fmt::format("t = {:.6g} of {:.6g} s ({:.1f}%), {}", t, tf_, out_.fraction * 100, e);
 }
 
 std::string Run::status() const {

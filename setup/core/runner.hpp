@@ -5,7 +5,8 @@
 // (DECK.out, DECK.csv, and DECK.lin, DECK.m with LINEAR: what `treetops DECK`
 // writes), and the copy is removed when the run ends. The child's stderr is a
 // pseudo-terminal, so treetops prints its progress bar (sim/treetops/main.cpp:
-// "\r[####    ]  42%"), which poll() reads. UI-free: the curses screen polls it
+// "\r[####    ]  42.3%", redrawn at every 0.1 % of the run, also between
+// print times), which poll() reads. UI-free: the curses screen polls it
 // between keys, plain mode waits for it.
 #pragma once
 #include <chrono>
@@ -23,7 +24,7 @@ struct RunOutput {
     std::vector<std::string> lines;
     double fraction = -1;
     std::string partial;
-    // Adds raw bytes of the child's output: progress bars (a "\r[###  ] NN%"
+    // Adds raw bytes of the child's output: progress bars (a "\r[###  ] NN.N%"
     // segment) update `fraction`, the rest becomes lines.
     void feed(const std::string& bytes);
     void finish();   // the last line without its newline
@@ -54,7 +55,7 @@ public:
     double fraction() const { return out_.fraction; }
     double t0() const { return t0_; }
     double tf() const { return tf_; }
-    // "t = 0.84 of 2 s (42%), 1.4 s elapsed" (no t before the first progress bar).
+    // "t = 0.846 of 2 s (42.3%), 1.4 s elapsed" (no t before the first progress bar).
     std::string progress() const;
     int exitCode() const { return exit_; }   // 0, 1, 2 as treetops; 128+signal; -1 not started
     bool cancelled() const { return cancelled_; }

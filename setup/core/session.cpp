@@ -115,6 +115,39 @@ std::vector<std::string> problems(const Document& doc, int* errors) {
     return v;
 }
 
+std::vector<ProblemEntry> problemEntries(const Document& doc, int* errors, int* warnings) {
+    Diagnostics d = doc.check();
+    Diagnostics ignored;
+    DeckPtr deck = doc.deck(ignored);
+    std::vector<ProblemEntry> out;
+    for (const Diagnostic& g : d.all()) {
+        ProblemEntry p{g.format()};
+        for (size_t i = 0; i < deck->cards.size(); ++i) {
+            const Card& c = deck->cards[i];
+            if (c.loc.file == g.loc.file && g.loc.line >= c.loc.line && g.loc.line < c.loc.line + c.lineCount) {
+                p.card = static_cast<int>(i) + 1;
+                p.readOnly = c.file != 0;
+                break;
+            }
+        }
+        out.push_back(p);
+    }
+    if (errors) *errors = d.errorCount();
+    if (warnings) *warnings = d.warningCount();
+    return out;
+}
+
+int Session::openCheck() {
+    int errors = 0, warnings = 0;
+    std::vector<ProblemEntry> p = problemEntries(doc_, &errors, &warnings);
+    if (p.empty()) return 0;
+    ui_.say(fmt::format("--- {} as opened: {} error(s), {} warning(s) ---", doc_.path(), errors, warnings));
+    for (const ProblemEntry& e : p)
+        ui_.say(e.card ? fmt::format("card {}{}: {}", e.card, e.readOnly ? " (read-only)" : "", e.text) : e.text);
+    ui_.say("edit N corrects card N; check lists the problems again");
+    return errors;
+}
+
 Outcome Session::guided() {
     Wizard(doc_, ui_).run();
     if (review()) return Outcome::Saved;

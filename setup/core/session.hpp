@@ -59,6 +59,16 @@ bool saveDeck(Document& doc, std::string& why);
 // Every diagnostic of the whole model (buildSpec + validate), one per line.
 std::vector<std::string> problems(const Document& doc, int* errors = nullptr);
 
+// One diagnostic of the whole model and the card it points at (its number in
+// Document::listing(), 1-based; 0 when it points at no card): what the check
+// screens list, so that Enter (or "edit N") jumps to the card.
+struct ProblemEntry {
+    std::string text;
+    int card = 0;
+    bool readOnly = false;   // the card is in an INCLUDEd file
+};
+std::vector<ProblemEntry> problemEntries(const Document& doc, int* errors = nullptr, int* warnings = nullptr);
+
 enum class Outcome { Saved, Quit };
 
 class Session {
@@ -73,6 +83,11 @@ public:
     bool review();
     // One menu command ("list", "add BODY", "edit 3" ...); false for quit.
     bool command(const std::string& cmd);
+    // An existing deck just opened: the simulation's checks on the whole
+    // model (buildSpec and validate, as treetops does), every problem with the
+    // number of its card ("edit N" corrects it); nothing when it is valid.
+    // Returns the number of errors.
+    int openCheck();
 
 private:
     void list();

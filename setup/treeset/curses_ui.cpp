@@ -134,7 +134,7 @@ std::string runBadge() {
     if (!gRun) return "";
     if (gRun->running()) {
         double f = gRun->fraction();
-        return fmt::format("[treetops {}{:.0f}s] ", f >= 0 ? fmt::format("{:.0f}% ", f * 100) : "", gRun->elapsed());
+        return fmt::format("[treetops {}{:.0f}s] ", f >= 0 ? fmt::format("{:.1f}% ", f * 100) : "", gRun->elapsed());
     }
     if (!gResultSeen) return fmt::format("[treetops done: exit {}, F3] ", gRun->exitCode());
     return "";
@@ -183,35 +183,6 @@ std::vector<std::string> choicesOf(const Question& q) {
 }
 
 bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
-
-// --- check screen data: every diagnostic and the card it points at ---
-struct Problem {
-    std::string text;
-    int card = 0;   // listing number (1-based), 0 when none
-    bool readOnly = false;
-};
-
-std::vector<Problem> collectProblems(const Document& doc, int& errors, int& warnings) {
-    tt::Diagnostics d = doc.check();
-    tt::Diagnostics ignored;
-    tt::DeckPtr deck = doc.deck(ignored);
-    std::vector<Problem> out;
-    for (const tt::Diagnostic& g : d.all()) {
-        Problem p{g.format()};
-        for (size_t i = 0; i < deck->cards.size(); ++i) {
-            const tt::Card& c = deck->cards[i];
-            if (c.loc.file == g.loc.file && g.loc.line >= c.loc.line && g.loc.line < c.loc.line + c.lineCount) {
-                p.card = static_cast<int>(i) + 1;
-                p.readOnly = c.file != 0;
-                break;
-            }
-        }
-        out.push_back(p);
-    }
-    errors = d.errorCount();
-    warnings = d.warningCount();
-    return out;
-}
 
 // --- treetops on a copy of the model ---
 std::vector<std::string> tailOf(const fs::path& p, size_t n) {
@@ -423,8 +394,9 @@ private:
                 if (fr >= 0 && gRun->tf() > gRun->t0()) {
                     v.push_back(fmt::format("  simulated   t = {:.6g} s of {:.6g} to {:.6g} s", gRun->t0() + fr * (gRun->tf() - gRun->t0()),
                                             gRun->t0(), gRun->tf()));
-                    int w = 50, filled = static_cast<int>(fr * w);
-                    v.push_back("  [" + std::string(filled, '#') + std::string(w - filled, '.') + fmt::format("] {:.0f}%", fr * 100));
+                    // As wide as the screen allows; treetops reports every 0.1 % (and between print times).
+                    int w = std::max(20, COLS - 14), filled = std::min(w, static_cast<int>(fr * w));
+                    v.push_back("  [" + std::string(filled, '#') + std::string(w - filled, '.') + fmt::format("] {:.1f}%", fr * 100));
                 } else {
                     v.push_back("  simulated   (treetops is reading and checking the deck)");
                 }
@@ -651,11 +623,22 @@ private:
         pager(title(), "help", v);
     }
 
-    // --- the check screen ---
-    // forSave: Enter/F2/s saves. Returns 1 save, 0 back, 2 jump (pending_ set).
-    int checkScreen(bool forSave) {
+public:
+    // An existing deck just opened: its problems (the simulation's checks), when
+    // it has any, on the check screen; Enter on one edits its card.
+    void openReview() {
         int errors = 0, warnings = 0;
-        std::vector<Problem> p = collectProblems(*doc_, errors, warnings);
+        if (problemEntries(*doc_, &errors, &warnings).empty()) return;
+        checkScreen(false, true);
+    }
+
+private:
+    // --- the check screen ---
+    // forSave: Enter/F2/s saves; opened: the problems of a deck just opened.
+    // Returns 1 save, 0 back, 2 jump (pending_ set).
+    int checkScreen(bool forSave, bool opened = false) {
+        int errors = 0, warnings = 0;
+        std::vector<ProblemEntry> p = problemEntries(*doc_, &errors, &warnings);
         int sel = 0, top = 0;
         std::string note;
         for (;;) {
@@ -663,13 +646,16 @@ private:
                 std::string head = errors ? std::to_string(errors) + " error(s), " + std::to_string(warnings) + " warning(s)"
                                  : warnings ? "the model is valid (" + std::to_string(warnings) + " warning(s))"
                                             : "the model is valid";
-                Frame f{title(), forSave ? "save" : "check",
+                Frame f{title(), forSave ? "save" : opened ? "opened" : "check",
                         p.empty() ? "nothing to correct" : "Enter on a problem: edit the card it points at",
                         forSave ? "F2/s save now  Enter edit the card  Esc/q back (not saved)  F1/? help"
-                                : "Enter edit the card  Esc/q back  F1/? help",
+                                : opened ? "Enter edit the card  Esc/q on to the menu  F1/? help"
+                                         : "Enter edit the card  Esc/q back  F1/? help",
                         "Up/Down PgUp/PgDn move", note, !note.empty()};
                 drawFrame(f);
-                put(1, 0, forSave ? "Save " + doc_->path() + "?  " + head : "Check: " + head, A_BOLD);
+                put(1, 0, forSave ? "Save " + doc_->path() + "?  " + head
+                              : opened ? "Opened " + doc_->path() + ": " + head + " (the checks treetops makes)"
+                                       : "Check: " + head, A_BOLD);
                 if (forSave && errors) put(2, 0, "the deck can be saved with errors and corrected later");
                 int r0 = 4, rows = mainBottom() - r0 + 1;
                 if (sel < top) top = sel;
@@ -699,7 +685,7 @@ private:
                 return 2;
             case KEY_F(1): case '?': {
                 std::vector<std::string> all;
-                for (const Problem& x : p) all.push_back(x.text);
+                for (const ProblemEntry& x : p) all.push_back(x.text);
                 pager(title(), "problems", all);
                 break;
             }
@@ -972,6 +958,7 @@ int cursesMode(const std::string& path) {
     CursesAsker ui;
     std::vector<std::string> replay;
     bool recoveryAsked = false;
+    bool opened = false;   // the open review was shown
     std::string notice;
     for (;;) {
         std::error_code ec;
@@ -1004,6 +991,9 @@ int cursesMode(const std::string& path) {
             }
             JournalAsker journalled(ui, journal);
             Session session(doc, journalled, &journal);
+            // The deck as opened: its problems first (once, not again after Esc).
+            if (!fresh && !opened) ui.openReview();
+            opened = true;
             Outcome o = fresh ? session.guided() : session.menu();
             journal.clear();
             // A new deck just saved: go on in the menu (run, summary, more edits).

@@ -68,6 +68,7 @@ int plainMode(const std::string& path) {
         ReplayAsker replayer(plain, replay);
         JournalAsker ui(replayer, journal);
         Session session(doc, ui, &journal);
+        if (!fresh) session.openCheck();
         Outcome o = fresh ? session.guided() : session.menu();
         if (o == Outcome::Quit && doc.modified()) std::cout << "quit without saving\n";
         journal.clear();

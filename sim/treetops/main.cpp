@@ -1,5 +1,6 @@
 // treetops: reads a deck, checks it, simulates it and writes the outputs of
 // ../shared/spec/deck.md §8. Exit 0 success, 1 simulation failure, 2 deck/usage error.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -36,19 +37,20 @@ std::string defaultPrefix(const std::string& deck) {
     return deck;
 }
 
-// A text progress bar on stderr, only when it is a terminal.
+// A text progress bar on stderr, only when it is a terminal: redrawn at every
+// 0.1 % of the run ("\r[#####     ]  12.5%"; treeset's F3 reads it, setup/core/runner).
 struct Progress {
     bool on = ::isatty(2);
     int last = -1;
     void operator()(double f) {
         if (!on) return;
-        const int pct = static_cast<int>(f * 100);
-        if (pct == last) return;
-        last = pct;
-        const int w = 40, filled = pct * w / 100;
-        std::fprintf(stderr, "\r[%s%s] %3d%%", std::string(filled, '#').c_str(),
-                     std::string(w - filled, ' ').c_str(), pct);
-        if (pct >= 100) std::fprintf(stderr, "\n");
+        const int permille = std::clamp(static_cast<int>(f * 1000), 0, 1000);
+        if (permille == last) return;
+        last = permille;
+        const int w = 40, filled = permille * w / 1000;
+        std::fprintf(stderr, "\r[%s%s] %3d.%d%%", std::string(filled, '#').c_str(),
+                     std::string(w - filled, ' ').c_str(), permille / 10, permille % 10);
+        if (permille >= 1000) std::fprintf(stderr, "\n");
     }
 };
 

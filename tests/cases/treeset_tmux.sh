@@ -132,6 +132,7 @@ POT      # TYPE
 1        # DOF
          # GAIN
          # BIAS
+no       # SNOISE, SQUANT, SLAG
 1        # ACTUATOR
          # ID
 TMOTOR   # TYPE

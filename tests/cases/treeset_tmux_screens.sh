@@ -66,7 +66,7 @@ text "-1"
 wait_for "! LENGTH: must be positive, got -1" 3
 check treeset_tmux2_checkspec_live "screen | grep -q '^  ! LENGTH: must be positive, got -1'" "$(screen | tail -10)"
 keys BSpace BSpace
-for a in 2 1e4 5e3 1e7 1.5 "" "" "" 2 2 "" "" "" ""; do answer "$a"; done
+for a in 2 1e4 5e3 1e7 1.5 "" "" "" 2 2 "" "" "" "" "" "" ""; do answer "$a"; done
 wait_for "write the cards of these modes" 5
 check treeset_tmux2_frequencies "screen | grep -q '^  mode 1: [0-9.e+-]* Hz' && screen | grep -q '^  mode 2: '" "$(screen | head -20)"
 keys F10
@@ -99,11 +99,11 @@ start long.dat
 wait_for "[title (1)]" 5
 keys F3
 wait_for "simulated   t = " 10
-check treeset_tmux2_run_progress "screen | grep -q '^  elapsed  *[0-9.]* s' && screen | grep -q '^  simulated   t = .* s of 0 to 10000 s' && screen | grep -q '^ *\[#*\.*\] [0-9]*%'" \
+check treeset_tmux2_run_progress "screen | grep -q '^  elapsed  *[0-9.]* s' && screen | grep -q '^  simulated   t = .* s of 0 to 10000 s' && screen | grep -q '^ *\[#*\.*\] [0-9]*\.[0-9]%'" \
     "$(screen | head -8)"
 keys Escape
 wait_for "[title (1)]" 3
-check treeset_tmux2_run_background "screen | head -1 | grep -q '\[treetops [0-9]*% [0-9]*s\]'" "$(screen | head -2)"
+check treeset_tmux2_run_background "screen | head -1 | grep -q '\[treetops [0-9]*\.[0-9]% [0-9]*s\]'" "$(screen | head -2)"
 keys F5
 wait_for "Degrees of freedom" 3
 check treeset_tmux2_not_blocked "screen | grep -q 'NS = 1' && screen | head -1 | grep -q '\[treetops '" "$(screen | head -3)"

@@ -230,7 +230,15 @@ TEST_CASE("runner: treetops' progress bar and messages") {
     CHECK(o.fraction == doctest::Approx(0.2));
     o.feed("treetops: simulation failed at t = 1: step size underflow\n");
     CHECK(o.lines.back() == "treetops: simulation failed at t = 1: step size underflow");
-    o.feed("\r[########################################] 100%\ntreetops: wrote a.out");
+    // treetops' bar in 0.1 % steps (sim/treetops/main.cpp)
+    o.feed("\r[#################                       ]  42.3%");
+    CHECK(o.fraction == doctest::Approx(0.423));
+    o.feed("\r[##########                              ]  25.x%");   // not a bar: a line
+    CHECK(o.fraction == doctest::Approx(0.423));
+    o.feed("\n");
+    CHECK(o.lines.back() == "[##########                              ]  25.x%");
+    o.lines.pop_back();
+    o.feed("\r[########################################] 100.0%\ntreetops: wrote a.out");
     o.finish();
     CHECK(o.fraction == 1.0);
     CHECK(o.lines.back() == "treetops: wrote a.out");
