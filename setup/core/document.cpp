@@ -224,9 +224,7 @@ std::vector<std::string> Document::fieldErrors(const Item& card, int field, int 
     if (static_cast<int>(c.fields.size()) <= field) c.fields.resize(field + 1);
     int at = index >= 0 && index < static_cast<int>(items_.size()) ? index : probe.add(c);
     if (index >= 0) probe.items_[at] = c;
-    // A comment first, so that nothing missing from the whole deck is at the card.
-    probe.items_.insert(probe.items_.begin(), makeComment("$"));
-    ++at;
+    // (What is missing from the whole deck is reported at line 1, column 1: never at a field.)
     Diagnostics ignored;
     DeckPtr d = probe.deck(ignored);
     int item = 0;
