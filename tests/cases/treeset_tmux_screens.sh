@@ -9,7 +9,9 @@
 # (c) F3 runs treetops without blocking: the run screen shows elapsed and
 #     simulated time, Esc goes back to the menu while it runs (the title bar
 #     shows the progress, F5 works), F3 returns, c cancels; the result screen
-#     says so and no copy of the deck is left.
+#     says so and no copy of the deck is left;
+# (d) a deck opened with a field error shows its problems first (the checks
+#     treetops makes); Enter on one edits its card, and the deck is saved.
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${TT_BIN:-$PWD/build}
@@ -118,3 +120,22 @@ keys q
 keys F10
 wait_for treeset-exited 5
 check treeset_tmux2_quit "screen | grep -q treeset-exited" "$(screen | tail -3)"
+
+# (d) a deck opened with a field error: its problems first; Enter edits the card.
+printf '%s\n' 'TITLE   Bad mass' 'BODY    1           RIGID       1x' '+       0.1         0.1         0.01' \
+    'HINGE   1           0           0' 'HROT    1           0.0         0.0         1.0' 'TIME                1.0         0.01' > bad.dat
+start bad.dat
+wait_for "Opened bad.dat: 1 error(s)" 5
+check treeset_tmux2_open_problems "screen | grep -q '^> card 2: bad.dat:2:33: error: BODY 1 field MASS: expected a real, got \"1x\"' && screen | head -1 | grep -q 'opened *$'" \
+    "$(screen | head -6)"
+keys Enter
+wait_for "BODY ID: body ID" 5
+for a in "" "" 2.0 "" "" "" "" "" "" "" "" ""; do answer "$a"; done
+wait_for "[title (1)]" 5
+keys F2
+wait_for "the model is valid" 5
+keys F2
+wait_for "saved bad.dat" 5
+check treeset_tmux2_open_corrected "grep -q '^BODY    1           RIGID       2.0' bad.dat" "$(head -3 bad.dat)"
+keys F10
+wait_for treeset-exited 5
