@@ -11,7 +11,9 @@
 #     shows the progress, F5 works), F3 returns, c cancels; the result screen
 #     says so and no copy of the deck is left;
 # (d) a deck opened with a field error shows its problems first (the checks
-#     treetops makes); Enter on one edits its card, and the deck is saved.
+#     treetops makes); Enter on one edits its card, and the deck is saved;
+# (e) an extension card added from the menu: each answer is checked by the
+#     simulation's own checks, shown next to the field while typing.
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${TT_BIN:-$PWD/build}
@@ -139,3 +141,27 @@ wait_for "saved bad.dat" 5
 check treeset_tmux2_open_corrected "grep -q '^BODY    1           RIGID       2.0' bad.dat" "$(head -3 bad.dat)"
 keys F10
 wait_for treeset-exited 5
+
+# (e) an extension card from the menu: SNOISE for a sensor that has one already
+# is refused next to the field, with the simulation's message.
+printf '%s\n' 'BODY    1           RIGID       1.0' '+       0.1         0.1         0.01' 'HINGE   1           0           0' \
+    'HROT    1           0.0         0.0         1.0' 'SENSOR  1           TACH        1           1' \
+    'SNOISE  1           0.001                   0.01' 'TIME                1.0         0.01' > noise.dat
+start noise.dat
+wait_for "[title]" 5
+for _ in $(seq 30); do screen | grep -q '^> \[sensors' && break; keys Down; sleep 0.05; done
+keys a
+wait_for ">   SENSOR " 3
+keys Down
+wait_for ">   SNOISE " 3
+check treeset_tmux2_add_menu_snoise "screen | grep -q '^>   SNOISE   white noise on a sensor' && screen | grep -q '^  \[sensors\]'" "$(screen | tail -12)"
+keys Enter
+wait_for "SNOISE ID: sensor" 5
+text 1
+wait_for "duplicate SNOISE ID" 3
+check treeset_tmux2_sim_check_live "screen | grep -q '^  ! SNOISE 1 field ID: duplicate SNOISE ID, first given at line 6'" "$(screen | tail -10)"
+keys BSpace
+text 2
+wait_for "no sensor 2" 3
+check treeset_tmux2_help_line "screen | grep -q '^Help: ID: sensor; required; choose from: 1'" "$(screen | tail -6)"
+tm kill-server 2>/dev/null
