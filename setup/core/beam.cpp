@@ -465,6 +465,11 @@ BeamCards Wizard::askBeam(int body, const std::optional<BeamAnswers>& recorded, 
                              "forces from outside the body (hinges of child bodies, springs, actuators) stiffen it; "
                              "default the tip node ({})", first, last, last);
         std::string old = recorded && recorded->geometric ? recorded->loadNodes : "";
+        // The old tip stays the tip when the beam's nodes change.
+        if (recorded) {
+            std::optional<int> f0 = parseInteger(recorded->answers[FirstNode]), ne = parseInteger(recorded->answers[Elements]);
+            if (f0 && ne && trim(old) == std::to_string(*f0 + *ne)) old = "";
+        }
         n.dflt = loadNodesOf(old, first, last) ? old : "";
         n.shown = n.dflt.empty() ? std::to_string(last) : "";
         n.check = [first, last](const std::string& a) {

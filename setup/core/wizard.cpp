@@ -833,6 +833,30 @@ void Wizard::linear() {
     std::vector<std::string> v;
     for (int i = 0; i < 3; ++i) v.push_back(field("LINEAR", "LINEAR", i));
     add(makeCard("LINEAR", v));
+    // Frequency responses (extension FREQRESP): from an actuator command to a sensor.
+    ModelSpec spec = context().spec;
+    if (spec.actuators.empty() || spec.sensors.empty()) return;
+    int n = askCount(ui_, "Frequency responses of the linear model, actuator to sensor (FREQRESP cards) to add", 0, 0, 999,
+                     "an integer from 0 to 999: each FREQRESP card prints a table of G(j2 pi f) from one actuator "
+                     "command A<id> to one sensor S<id> in the .lin file (deck reference section 9)");
+    std::string acts, sens;
+    for (const ActuatorSpec& a : spec.actuators) acts += fmt::format(" A{}", a.id);
+    for (const SensorSpec& x : spec.sensors) sens += fmt::format(" S{}", x.id);
+    for (int k = 0; k < n; ++k) {
+        std::vector<std::string> f;
+        for (int i = 0; i < 5; ++i) {
+            Question q = fieldQuestion("FREQRESP", "FREQRESP", i);
+            if (i == 0) q.help += "; choose from:" + acts;
+            if (i == 1) q.help += "; choose from:" + sens;
+            Validator base = q.check, sim = simCheck("FREQRESP", f, i);
+            q.check = [base, sim](const std::string& a) {
+                std::string why = base(a);
+                return why.empty() ? sim(a) : why;
+            };
+            f.push_back(upper(ask(ui_, q)));
+        }
+        add(makeCard("FREQRESP", f));
+    }
 }
 
 }  // namespace tt::setup

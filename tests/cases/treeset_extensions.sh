@@ -5,12 +5,13 @@
 #   refused by the simulation's own check; the deck is the hand-written one,
 #   validates and simulates: the jet is on/off (±LIMIT or 0), the gyro reads
 #   multiples of its STEP, and while the jet fires the rate falls at
-#   LIMIT·arm/I = 2 rad/s²;
+#   LIMIT·arm/I = 2 rad/s²; a FREQRESP after LINEAR gives the frequency
+#   response of the plant with the lag;
 # - a guided beam with YREF, FIRST NODE and geometric stiffness (GSTIFF): its
 #   cards are the ones `treeflx --geometric` writes for the same beam; the deck
 #   simulates; editing its BODY card recomputes the beam from the recorded data
-#   (ELEMENTS changed: the cards of treeflx for the new beam, the other cards
-#   kept);
+#   (ELEMENTS changed: the cards of treeflx for the new beam, the point loads
+#   still at the tip, the other cards kept);
 # - the editor's add for extension cards (GEOMSTIF, SNOISE: references and
 #   duplicates refused with the simulation's messages);
 # - a deck opened with field errors lists them at once, with card numbers.
@@ -46,6 +47,16 @@ check treeset_ext_jets_onoff "awk -F, 'NR > 1 && \$4 != 2 && \$4 != -2 && \$4 !=
 check treeset_ext_jets_quantized "awk -F, 'NR > 1 { q = \$3 / 0.001; d = q - sprintf(\"%.0f\", q); if (d > 1e-6 || d < -1e-6) bad = 1 } END { exit bad }' jets.csv" \
     "S1 is not a multiple of 0.001"
 
+# FREQRESP after LINEAR: an INPUT that is no actuator and FMAX below FMIN refused;
+# the response from the jet's command to the gyro: torque -1 N*m per unit
+# command on I = 1 kg*m^2 and the lag, G(s) = -1/(s (TAU s + 1)), so at 1 Hz
+# |G| = 1/(2 pi sqrt(1 + (2 pi TAU)^2)) and the phase 90 - atan(2 pi TAU) degrees.
+check treeset_ext_freqresp_refused "grep -q '^error: FREQRESP S1 field INPUT: ' jets.log && grep -q '^error: FREQRESP A1 S1 field FMAX: expected a frequency above FMIN, got 0.05' jets.log" \
+    "$(grep -n 'FREQRESP' jets.log | head -4)"
+row=$(grep '^  1.000000e+00 ' jets.lin)
+check treeset_ext_freqresp_1hz "echo '$row' | awk '{ pi = atan2(0, -1); g = 1 / (2 * pi * sqrt(1 + (2 * pi * 0.01)^2)); p = 90 - atan2(2 * pi * 0.01, 1) * 180 / pi; exit !((\$2 - g) / g < 1e-4 && (g - \$2) / g < 1e-4 && \$4 - p < 1e-2 && p - \$4 < 1e-2) }'" \
+    "row '$row'"
+
 # --- a guided beam with geometric stiffness -------------------------------------
 "$BIN/treeset" --plain spin.dat < "$SRC/spinbeam.answers" > spin.log 2>&1
 rc=$?
@@ -75,7 +86,7 @@ rc=$?
 check treeset_ext_recompute_offer "grep -q 'BODY 1 is a beam made by treeset or treeflx: change the beam data' edit.log && grep -q 'BODY 1 beam ELEMENTS: number of beam elements (nodes: elements + 1) \[4\]: 6' edit.log" \
     "$(grep -n 'beam' edit.log | head -3)"
 "$BIN/treeflx" --length 1 --ei 1e2 --gj 1e2 --ea 1e6 --mass-per-length 1 --elements 6 --modes 2 --yref 0,0,1 \
-    --first-node 11 --geometric --gstiff-nodes 15 --body 1 -o edit.flx 2>> treeflx.err
+    --first-node 11 --geometric --body 1 -o edit.flx 2>> treeflx.err
 {
     printf 'TITLE   Spinning beam\nBODY    1           FLEX\n'
     sed 's/^\$ treeflx: /$ treeset beam: /' edit.flx
