@@ -100,6 +100,19 @@ std::string Wizard::field(const std::string& label, const std::string& card, int
     return ask(ui_, q);
 }
 
+namespace {
+
+// The simulation's checks after a question's own (syntax, range, references).
+void alsoCheck(Question& q, Validator sim) {
+    Validator base = q.check;
+    q.check = [base, sim](const std::string& a) {
+        std::string why = base(a);
+        return why.empty() ? sim(a) : why;
+    };
+}
+
+}  // namespace
+
 Validator Wizard::simCheck(const std::string& name, const std::vector<std::string>& sofar, int i,
                            const std::vector<std::string>& rest, int index) const {
     const Document* doc = &doc_;
@@ -116,11 +129,7 @@ Validator Wizard::simCheck(const std::string& name, const std::vector<std::strin
 std::string Wizard::extField(const std::string& label, const std::string& card, int i, const std::vector<std::string>& sofar,
                              std::optional<std::string> dflt) {
     Question q = fieldQuestion(label, card, i, i > 0 && !sofar.empty() ? toInt(sofar[0]) : 0, std::move(dflt));
-    Validator base = q.check, sim = simCheck(card, sofar, i);
-    q.check = [base, sim](const std::string& a) {
-        std::string why = base(a);
-        return why.empty() ? sim(a) : why;
-    };
+    alsoCheck(q, simCheck(card, sofar, i));
     return ask(ui_, q);
 }
 
@@ -148,11 +157,7 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
             // The simulation's checks on the card: the answers so far, the old values after.
             std::vector<std::string> rest;
             if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());
-            Validator base = q.check, sim = simCheck(name, v, i, rest, old ? index : -1);
-            q.check = [base, sim](const std::string& a) {
-                std::string why = base(a);
-                return why.empty() ? sim(a) : why;
-            };
+            alsoCheck(q, simCheck(name, v, i, rest, old ? index : -1));
         }
         v.push_back(ask(ui_, q));
     }
@@ -848,11 +853,7 @@ void Wizard::linear() {
             Question q = fieldQuestion("FREQRESP", "FREQRESP", i);
             if (i == 0) q.help += "; choose from:" + acts;
             if (i == 1) q.help += "; choose from:" + sens;
-            Validator base = q.check, sim = simCheck("FREQRESP", f, i);
-            q.check = [base, sim](const std::string& a) {
-                std::string why = base(a);
-                return why.empty() ? sim(a) : why;
-            };
+            alsoCheck(q, simCheck("FREQRESP", f, i));
             f.push_back(upper(ask(ui_, q)));
         }
         add(makeCard("FREQRESP", f));
