@@ -3,7 +3,10 @@
 // tt::flex::addBeamToSpec (the code treeflx runs, setup/treeflx/main.cpp).
 // The cards are written into the deck itself, after comment lines that record
 // the inputs and the frequencies; nothing is written to disk before the deck
-// is saved, and a recovered journal computes the same cards again.
+// is saved, and a recovered journal computes the same cards again. With
+// geometric stiffness, GSTIFF cards as treeflx --geometric writes them
+// (flex::beamGeometricStiffness). The recorded comment lines let an edited
+// beam be computed again (beamAnswersOf, Wizard::recomputeBeam).
 #include "core/beam.hpp"
 #include <algorithm>
 #include <cmath>

@@ -854,7 +854,8 @@ void Wizard::linear() {
             if (i == 0) q.help += "; choose from:" + acts;
             if (i == 1) q.help += "; choose from:" + sens;
             alsoCheck(q, simCheck("FREQRESP", f, i));
-            f.push_back(upper(ask(ui_, q)));
+            std::string a = ask(ui_, q);
+            f.push_back(i < 2 ? upper(a) : a);
         }
         add(makeCard("FREQRESP", f));
     }

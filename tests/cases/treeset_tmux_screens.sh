@@ -13,7 +13,8 @@
 # (d) a deck opened with a field error shows its problems first (the checks
 #     treetops makes); Enter on one edits its card, and the deck is saved;
 # (e) an extension card added from the menu: each answer is checked by the
-#     simulation's own checks, shown next to the field while typing.
+#     simulation's own checks, shown next to the field while typing;
+# (f) Enter on the BODY card of a beam offers to compute it again.
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${TT_BIN:-$PWD/build}
@@ -164,4 +165,20 @@ keys BSpace
 text 2
 wait_for "no sensor 2" 3
 check treeset_tmux2_help_line "screen | grep -q '^Help: ID: sensor; required; choose from: 1'" "$(screen | tail -6)"
+tm kill-server 2>/dev/null
+
+# (f) a treeflx beam pasted into a deck (its header kept): Enter on its BODY
+# card offers to compute it again, the recorded data as defaults.
+"$BIN/treeflx" --length 2 --ei 1e4 --gj 5e3 --ea 1e7 --mass-per-length 1.5 --elements 2 --modes 2 --body 1 -o beam.flx 2>/dev/null
+{ printf 'BODY    1           FLEX\n'; cat beam.flx; printf 'HINGE   1           0           0\nTIME                1.0         0.01\n'; } > pasted.dat
+start pasted.dat
+wait_for "[bodies (1)]" 5
+keys Down Down
+wait_for ">        1 BODY 1 FLEX" 3
+keys Enter
+wait_for "is a beam made by treeset or treeflx" 5
+check treeset_tmux2_recompute_offer "screen | grep -q 'BODY 1 is a beam made by treeset or treeflx: change the beam data'" "$(screen | tail -10)"
+answer ""
+wait_for "BODY 1 beam LENGTH" 5
+check treeset_tmux2_recompute_defaults "screen | grep -q 'Enter takes the default: 2.0'" "$(screen | tail -12)"
 tm kill-server 2>/dev/null
