@@ -24,6 +24,7 @@
 #include "core/runner.hpp"
 #include "core/session.hpp"
 #include "deck/document.hpp"
+#include "deck/format.hpp"
 #include "model/names.hpp"
 #include "model/validate.hpp"
 
@@ -202,17 +203,38 @@ std::vector<std::string> connections(const tt::ModelSpec& spec) {
     auto at = [](int body, int node) {
         return body == 0 ? "N node " + std::to_string(node) : "body " + std::to_string(body) + " node " + std::to_string(node);
     };
+    auto num = [](double x) { return tt::formatReal(x); };
     for (const tt::SensorSpec& x : spec.sensors) {
         std::string t = tt::sensorTypeName(x.type);
         bool dof = t == "TACH" || t == "POT";
+        // The extensions on the sensor (deck reference §9), in the order they act.
+        std::string ext;
+        for (const tt::SLagSpec& e : spec.slag)
+            if (e.sensor == x.id) ext += ", lag " + num(e.tau) + " s" + (e.settled ? " (settled)" : "");
+        for (const tt::SNoiseSpec& e : spec.snoise)
+            if (e.sensor == x.id) ext += ", noise " + num(e.sigma) + " every " + num(e.dt) + " s";
+        for (const tt::SQuantSpec& e : spec.squant)
+            if (e.sensor == x.id) ext += ", quantized to " + num(e.step);
         v.push_back("  S" + std::to_string(x.id) + " " + t + " measures " +
-                    (dof ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node) : at(x.body, x.node)));
+                    (dof ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node) : at(x.body, x.node)) + ext);
     }
     for (const tt::ActuatorSpec& x : spec.actuators) {
         std::string t = tt::actuatorTypeName(x.type);
+        std::string ext;
+        for (const tt::JetLogicSpec& e : spec.jetlogic)
+            if (e.actuator == x.id) ext += ", on/off above " + num(e.thresh) + " every " + num(e.period) + " s";
         v.push_back("  A" + std::to_string(x.id) + " " + t + " drives " +
                     (t == "TMOTOR" ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node)
-                                   : at(x.body, x.node) + (t == "HYDR" ? " against " + at(x.rbody, x.rnode) : "")));
+                                   : at(x.body, x.node) + (t == "HYDR" ? " against " + at(x.rbody, x.rnode) : "")) + ext);
+    }
+    for (const tt::BodySpec& b : spec.bodies) {
+        int n = 0;
+        for (const tt::GStiffSpec& g : spec.gstiff) n += g.body == b.id;
+        if (n == 0) continue;
+        bool off = false;
+        for (const tt::GeomStiffSpec& g : spec.geomstif) off = off || (g.body == b.id && !g.on);
+        v.push_back("  body " + std::to_string(b.id) + ": geometric stiffness, " + std::to_string(n) + " GSTIFF entries, " +
+                    (off ? "OFF (GEOMSTIF)" : "on"));
     }
     for (const tt::SpringSpec& x : spec.springs)
         v.push_back("  SPRING " + std::to_string(x.id) + " joins " + at(x.body1, x.node1) + " and " + at(x.body2, x.node2));

@@ -165,6 +165,11 @@ keys BSpace
 text 2
 wait_for "no sensor 2" 3
 check treeset_tmux2_help_line "screen | grep -q '^Help: ID: sensor; required; choose from: 1'" "$(screen | tail -6)"
+keys Escape
+wait_for "[title]" 5
+keys F5
+wait_for "What is connected to what" 5
+check treeset_tmux2_summary_extensions "screen | grep -q '^  S1 TACH measures hinge 1 DOF 1, noise 0.001 every 0.01 s'" "$(screen | tail -6)"
 tm kill-server 2>/dev/null
 
 # (f) a treeflx beam pasted into a deck (its header kept): Enter on its BODY
