@@ -181,23 +181,17 @@ Diagnostics Document::checkNow() const {
     return diags;
 }
 
-std::vector<Diagnostic> Document::problemsAt(const std::vector<int>& wanted) const {
-    // A comment line first, so that no card is on line 1: what is missing
-    // from the whole deck (no TIME card yet) is reported there, at no card.
-    Document probe(*this);
-    probe.items_.insert(probe.items_.begin(), makeComment("$"));
-    std::vector<int> items;
-    for (int i : wanted) items.push_back(i + 1);
-    Diagnostics diags = probe.checkNow();
+std::vector<Diagnostic> Document::problemsAt(const std::vector<int>& items) const {
+    Diagnostics diags = checkNow();
     Diagnostics ignored;
-    DeckPtr d = probe.deck(ignored);
+    DeckPtr d = deck(ignored);
     // Line ranges of the items in the top file, and the files their INCLUDEs read.
     std::vector<std::pair<int, int>> lines;
     std::vector<std::string> files;
     int item = 0;
     for (const Card& c : d->cards) {
         if (c.file != 0) continue;
-        while (item < static_cast<int>(probe.items_.size()) && !probe.items_[item].isCard()) ++item;
+        while (item < static_cast<int>(items_.size()) && !items_[item].isCard()) ++item;
         if (std::find(items.begin(), items.end(), item) != items.end()) {
             lines.push_back({c.loc.line, c.loc.line + c.lineCount});
             if (c.included >= 0) {
@@ -208,11 +202,26 @@ std::vector<Diagnostic> Document::problemsAt(const std::vector<int>& wanted) con
         }
         ++item;
     }
+    // What is missing from the whole deck (no TIME card yet) is reported at line
+    // 1, column 1, where a card may stand too: the same check with a comment
+    // line first tells the two apart (its deck-wide problems stay at line 1).
+    std::vector<std::string> deckWide;
+    bool lineOne = std::any_of(lines.begin(), lines.end(), [](const std::pair<int, int>& r) { return r.first == 1; });
+    if (lineOne) {
+        Document probe(*this);
+        probe.items_.insert(probe.items_.begin(), makeComment("$"));
+        Diagnostics shifted = probe.checkNow();
+        for (const Diagnostic& g : shifted.all())
+            if (g.loc.file == path_ && g.loc.line == 1) deckWide.push_back(g.message);
+    }
     std::vector<Diagnostic> out;
     for (const Diagnostic& g : diags.all()) {
         bool here = g.loc.file == path_ && std::any_of(lines.begin(), lines.end(), [&](const std::pair<int, int>& r) {
             return g.loc.line >= r.first && g.loc.line < r.second;
         });
+        if (here && g.loc.line == 1 && g.loc.column == 1 &&
+            std::find(deckWide.begin(), deckWide.end(), g.message) != deckWide.end())
+            here = false;
         if (here || std::find(files.begin(), files.end(), g.loc.file) != files.end()) out.push_back(g);
     }
     return out;

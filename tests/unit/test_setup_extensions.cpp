@@ -301,3 +301,26 @@ TEST_CASE("a deck as opened: every problem of the simulation's checks, with its 
     CHECK(Session(doc, quiet).openCheck() == 0);
     CHECK(quiet.said.empty());
 }
+
+TEST_CASE("the check after a card: messages name the deck's own lines; deck-wide ones are at no card") {
+    Document doc(tempDeck("lines.dat"));
+    doc.add(makeCard("BODY", {"1", "RIGID", "1", "", "", "", "1", "1", "1"}));   // lines 1-2
+    doc.add(makeCard("HINGE", {"1", "0", "0"}));                                 // line 3
+    doc.beginUnit();
+    int second = doc.add(makeCard("HINGE", {"1", "0", "0"}));                    // line 4
+    std::vector<std::string> msgs;
+    for (const tt::Diagnostic& g : doc.problemsAt({second})) msgs.push_back(g.message);
+    REQUIRE(msgs.size() == 1);
+    CHECK(msgs[0] == "HINGE 1 field ID: duplicate HINGE ID, first given at line 3");
+    // No TIME card: reported at line 1, column 1, where the BODY card is; not the BODY card's problem.
+    bool time = false;
+    tt::Diagnostics all = doc.checkNow();
+    for (const tt::Diagnostic& g : all.all())
+        if (g.message.find("TIME card") != std::string::npos) {
+            time = true;
+            CHECK(g.loc.line == 1);
+            CHECK(g.loc.column == 1);
+        }
+    CHECK(time);
+    for (const tt::Diagnostic& g : doc.problemsAt({0})) CHECK(g.message.find("TIME card") == std::string::npos);
+}
