@@ -115,6 +115,39 @@ std::vector<std::string> problems(const Document& doc, int* errors) {
     return v;
 }
 
+std::vector<ProblemEntry> problemEntries(const Document& doc, int* errors, int* warnings) {
+    Diagnostics d = doc.check();
+    Diagnostics ignored;
+    DeckPtr deck = doc.deck(ignored);
+    std::vector<ProblemEntry> out;
+    for (const Diagnostic& g : d.all()) {
+        ProblemEntry p{g.format()};
+        for (size_t i = 0; i < deck->cards.size(); ++i) {
+            const Card& c = deck->cards[i];
+            if (c.loc.file == g.loc.file && g.loc.line >= c.loc.line && g.loc.line < c.loc.line + c.lineCount) {
+                p.card = static_cast<int>(i) + 1;
+                p.readOnly = c.file != 0;
+                break;
+            }
+        }
+        out.push_back(p);
+    }
+    if (errors) *errors = d.errorCount();
+    if (warnings) *warnings = d.warningCount();
+    return out;
+}
+
+int Session::openCheck() {
+    int errors = 0, warnings = 0;
+    std::vector<ProblemEntry> p = problemEntries(doc_, &errors, &warnings);
+    if (p.empty()) return 0;
+    ui_.say(fmt::format("--- {} as opened: {} error(s), {} warning(s) ---", doc_.path(), errors, warnings));
+    for (const ProblemEntry& e : p)
+        ui_.say(e.card ? fmt::format("card {}{}: {}", e.card, e.readOnly ? " (read-only)" : "", e.text) : e.text);
+    ui_.say("edit N corrects card N; check lists the problems again");
+    return errors;
+}
+
 Outcome Session::guided() {
     Wizard(doc_, ui_).run();
     if (review()) return Outcome::Saved;
@@ -246,7 +279,15 @@ bool Session::command(const std::string& line) {
         else if (!cardInfo(doc_.items()[i].name)) ui_.error("no questions for card " + doc_.items()[i].name);
         else {
             Item old = doc_.items()[i];
-            doc_.replace(i, w.askCard(old.name, &old));
+            bool flex = old.name == "BODY" && old.fields.size() > 1 && upper(old.fields[1]) == "FLEX";
+            int body = flex ? parseInteger(old.fields[0]).value_or(-1) : -1;
+            if (body > 0 && w.beamOfBody(body) &&
+                askYesNo(ui_, fmt::format("BODY {} is a beam made by treeset or treeflx: change the beam data and compute "
+                                          "its cards again?", body), true,
+                         "yes: the beam questions again, the recorded data as defaults; the body's NODE, MODE, SHAPE "
+                         "and GSTIFF cards are replaced by the new ones; no: edit the BODY card itself"))
+                w.recomputeBeam(body);
+            else doc_.replace(i, w.askCard(old.name, &old, i));
         }
         w.checkUnit();
     } else if (cmd == "RUN") {

@@ -24,6 +24,7 @@
 #include "core/runner.hpp"
 #include "core/session.hpp"
 #include "deck/document.hpp"
+#include "deck/format.hpp"
 #include "model/names.hpp"
 #include "model/validate.hpp"
 
@@ -134,7 +135,7 @@ std::string runBadge() {
     if (!gRun) return "";
     if (gRun->running()) {
         double f = gRun->fraction();
-        return fmt::format("[treetops {}{:.0f}s] ", f >= 0 ? fmt::format("{:.0f}% ", f * 100) : "", gRun->elapsed());
+        return fmt::format("[treetops {}{:.0f}s] ", f >= 0 ? fmt::format("{:.1f}% ", f * 100) : "", gRun->elapsed());
     }
     if (!gResultSeen) return fmt::format("[treetops done: exit {}, F3] ", gRun->exitCode());
     return "";
@@ -184,35 +185,6 @@ std::vector<std::string> choicesOf(const Question& q) {
 
 bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
 
-// --- check screen data: every diagnostic and the card it points at ---
-struct Problem {
-    std::string text;
-    int card = 0;   // listing number (1-based), 0 when none
-    bool readOnly = false;
-};
-
-std::vector<Problem> collectProblems(const Document& doc, int& errors, int& warnings) {
-    tt::Diagnostics d = doc.check();
-    tt::Diagnostics ignored;
-    tt::DeckPtr deck = doc.deck(ignored);
-    std::vector<Problem> out;
-    for (const tt::Diagnostic& g : d.all()) {
-        Problem p{g.format()};
-        for (size_t i = 0; i < deck->cards.size(); ++i) {
-            const tt::Card& c = deck->cards[i];
-            if (c.loc.file == g.loc.file && g.loc.line >= c.loc.line && g.loc.line < c.loc.line + c.lineCount) {
-                p.card = static_cast<int>(i) + 1;
-                p.readOnly = c.file != 0;
-                break;
-            }
-        }
-        out.push_back(p);
-    }
-    errors = d.errorCount();
-    warnings = d.warningCount();
-    return out;
-}
-
 // --- treetops on a copy of the model ---
 std::vector<std::string> tailOf(const fs::path& p, size_t n) {
     std::ifstream in(p);
@@ -231,17 +203,38 @@ std::vector<std::string> connections(const tt::ModelSpec& spec) {
     auto at = [](int body, int node) {
         return body == 0 ? "N node " + std::to_string(node) : "body " + std::to_string(body) + " node " + std::to_string(node);
     };
+    auto num = [](double x) { return tt::formatReal(x); };
     for (const tt::SensorSpec& x : spec.sensors) {
         std::string t = tt::sensorTypeName(x.type);
         bool dof = t == "TACH" || t == "POT";
+        // The extensions on the sensor (deck reference §9), in the order they act.
+        std::string ext;
+        for (const tt::SLagSpec& e : spec.slag)
+            if (e.sensor == x.id) ext += ", lag " + num(e.tau) + " s" + (e.settled ? " (settled)" : "");
+        for (const tt::SNoiseSpec& e : spec.snoise)
+            if (e.sensor == x.id) ext += ", noise " + num(e.sigma) + " every " + num(e.dt) + " s";
+        for (const tt::SQuantSpec& e : spec.squant)
+            if (e.sensor == x.id) ext += ", quantized to " + num(e.step);
         v.push_back("  S" + std::to_string(x.id) + " " + t + " measures " +
-                    (dof ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node) : at(x.body, x.node)));
+                    (dof ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node) : at(x.body, x.node)) + ext);
     }
     for (const tt::ActuatorSpec& x : spec.actuators) {
         std::string t = tt::actuatorTypeName(x.type);
+        std::string ext;
+        for (const tt::JetLogicSpec& e : spec.jetlogic)
+            if (e.actuator == x.id) ext += ", on/off above " + num(e.thresh) + " every " + num(e.period) + " s";
         v.push_back("  A" + std::to_string(x.id) + " " + t + " drives " +
                     (t == "TMOTOR" ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node)
-                                   : at(x.body, x.node) + (t == "HYDR" ? " against " + at(x.rbody, x.rnode) : "")));
+                                   : at(x.body, x.node) + (t == "HYDR" ? " against " + at(x.rbody, x.rnode) : "")) + ext);
+    }
+    for (const tt::BodySpec& b : spec.bodies) {
+        int n = 0;
+        for (const tt::GStiffSpec& g : spec.gstiff) n += g.body == b.id;
+        if (n == 0) continue;
+        bool off = false;
+        for (const tt::GeomStiffSpec& g : spec.geomstif) off = off || (g.body == b.id && !g.on);
+        v.push_back("  body " + std::to_string(b.id) + ": geometric stiffness, " + std::to_string(n) + " GSTIFF entries, " +
+                    (off ? "OFF (GEOMSTIF)" : "on"));
     }
     for (const tt::SpringSpec& x : spec.springs)
         v.push_back("  SPRING " + std::to_string(x.id) + " joins " + at(x.body1, x.node1) + " and " + at(x.body2, x.node2));
@@ -423,8 +416,9 @@ private:
                 if (fr >= 0 && gRun->tf() > gRun->t0()) {
                     v.push_back(fmt::format("  simulated   t = {:.6g} s of {:.6g} to {:.6g} s", gRun->t0() + fr * (gRun->tf() - gRun->t0()),
                                             gRun->t0(), gRun->tf()));
-                    int w = 50, filled = static_cast<int>(fr * w);
-                    v.push_back("  [" + std::string(filled, '#') + std::string(w - filled, '.') + fmt::format("] {:.0f}%", fr * 100));
+                    // As wide as the screen allows; treetops reports every 0.1 % (and between print times).
+                    int w = std::max(20, COLS - 14), filled = std::min(w, static_cast<int>(fr * w));
+                    v.push_back("  [" + std::string(filled, '#') + std::string(w - filled, '.') + fmt::format("] {:.1f}%", fr * 100));
                 } else {
                     v.push_back("  simulated   (treetops is reading and checking the deck)");
                 }
@@ -651,11 +645,22 @@ private:
         pager(title(), "help", v);
     }
 
-    // --- the check screen ---
-    // forSave: Enter/F2/s saves. Returns 1 save, 0 back, 2 jump (pending_ set).
-    int checkScreen(bool forSave) {
+public:
+    // An existing deck just opened: its problems (the simulation's checks), when
+    // it has any, on the check screen; Enter on one edits its card.
+    void openReview() {
         int errors = 0, warnings = 0;
-        std::vector<Problem> p = collectProblems(*doc_, errors, warnings);
+        if (problemEntries(*doc_, &errors, &warnings).empty()) return;
+        checkScreen(false, true);
+    }
+
+private:
+    // --- the check screen ---
+    // forSave: Enter/F2/s saves; opened: the problems of a deck just opened.
+    // Returns 1 save, 0 back, 2 jump (pending_ set).
+    int checkScreen(bool forSave, bool opened = false) {
+        int errors = 0, warnings = 0;
+        std::vector<ProblemEntry> p = problemEntries(*doc_, &errors, &warnings);
         int sel = 0, top = 0;
         std::string note;
         for (;;) {
@@ -663,13 +668,16 @@ private:
                 std::string head = errors ? std::to_string(errors) + " error(s), " + std::to_string(warnings) + " warning(s)"
                                  : warnings ? "the model is valid (" + std::to_string(warnings) + " warning(s))"
                                             : "the model is valid";
-                Frame f{title(), forSave ? "save" : "check",
+                Frame f{title(), forSave ? "save" : opened ? "opened" : "check",
                         p.empty() ? "nothing to correct" : "Enter on a problem: edit the card it points at",
                         forSave ? "F2/s save now  Enter edit the card  Esc/q back (not saved)  F1/? help"
-                                : "Enter edit the card  Esc/q back  F1/? help",
+                                : opened ? "Enter edit the card  Esc/q on to the menu  F1/? help"
+                                         : "Enter edit the card  Esc/q back  F1/? help",
                         "Up/Down PgUp/PgDn move", note, !note.empty()};
                 drawFrame(f);
-                put(1, 0, forSave ? "Save " + doc_->path() + "?  " + head : "Check: " + head, A_BOLD);
+                put(1, 0, forSave ? "Save " + doc_->path() + "?  " + head
+                              : opened ? "Opened " + doc_->path() + ": " + head + " (the checks treetops makes)"
+                                       : "Check: " + head, A_BOLD);
                 if (forSave && errors) put(2, 0, "the deck can be saved with errors and corrected later");
                 int r0 = 4, rows = mainBottom() - r0 + 1;
                 if (sel < top) top = sel;
@@ -699,7 +707,7 @@ private:
                 return 2;
             case KEY_F(1): case '?': {
                 std::vector<std::string> all;
-                for (const Problem& x : p) all.push_back(x.text);
+                for (const ProblemEntry& x : p) all.push_back(x.text);
                 pager(title(), "problems", all);
                 break;
             }
@@ -972,6 +980,7 @@ int cursesMode(const std::string& path) {
     CursesAsker ui;
     std::vector<std::string> replay;
     bool recoveryAsked = false;
+    bool opened = false;   // the open review was shown
     std::string notice;
     for (;;) {
         std::error_code ec;
@@ -1004,6 +1013,9 @@ int cursesMode(const std::string& path) {
             }
             JournalAsker journalled(ui, journal);
             Session session(doc, journalled, &journal);
+            // The deck as opened: its problems first (once, not again after Esc).
+            if (!fresh && !opened) ui.openReview();
+            opened = true;
             Outcome o = fresh ? session.guided() : session.menu();
             journal.clear();
             // A new deck just saved: go on in the menu (run, summary, more edits).

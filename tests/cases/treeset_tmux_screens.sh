@@ -9,7 +9,12 @@
 # (c) F3 runs treetops without blocking: the run screen shows elapsed and
 #     simulated time, Esc goes back to the menu while it runs (the title bar
 #     shows the progress, F5 works), F3 returns, c cancels; the result screen
-#     says so and no copy of the deck is left.
+#     says so and no copy of the deck is left;
+# (d) a deck opened with a field error shows its problems first (the checks
+#     treetops makes); Enter on one edits its card, and the deck is saved;
+# (e) an extension card added from the menu: each answer is checked by the
+#     simulation's own checks, shown next to the field while typing;
+# (f) Enter on the BODY card of a beam offers to compute it again.
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${TT_BIN:-$PWD/build}
@@ -66,7 +71,7 @@ text "-1"
 wait_for "! LENGTH: must be positive, got -1" 3
 check treeset_tmux2_checkspec_live "screen | grep -q '^  ! LENGTH: must be positive, got -1'" "$(screen | tail -10)"
 keys BSpace BSpace
-for a in 2 1e4 5e3 1e7 1.5 "" "" "" 2 2 "" "" "" ""; do answer "$a"; done
+for a in 2 1e4 5e3 1e7 1.5 "" "" "" 2 2 "" "" "" "" "" "" ""; do answer "$a"; done
 wait_for "write the cards of these modes" 5
 check treeset_tmux2_frequencies "screen | grep -q '^  mode 1: [0-9.e+-]* Hz' && screen | grep -q '^  mode 2: '" "$(screen | head -20)"
 keys F10
@@ -99,11 +104,11 @@ start long.dat
 wait_for "[title (1)]" 5
 keys F3
 wait_for "simulated   t = " 10
-check treeset_tmux2_run_progress "screen | grep -q '^  elapsed  *[0-9.]* s' && screen | grep -q '^  simulated   t = .* s of 0 to 10000 s' && screen | grep -q '^ *\[#*\.*\] [0-9]*%'" \
+check treeset_tmux2_run_progress "screen | grep -q '^  elapsed  *[0-9.]* s' && screen | grep -q '^  simulated   t = .* s of 0 to 10000 s' && screen | grep -q '^ *\[#*\.*\] [0-9]*\.[0-9]%'" \
     "$(screen | head -8)"
 keys Escape
 wait_for "[title (1)]" 3
-check treeset_tmux2_run_background "screen | head -1 | grep -q '\[treetops [0-9]*% [0-9]*s\]'" "$(screen | head -2)"
+check treeset_tmux2_run_background "screen | head -1 | grep -q '\[treetops [0-9]*\.[0-9]% [0-9]*s\]'" "$(screen | head -2)"
 keys F5
 wait_for "Degrees of freedom" 3
 check treeset_tmux2_not_blocked "screen | grep -q 'NS = 1' && screen | head -1 | grep -q '\[treetops '" "$(screen | head -3)"
@@ -118,3 +123,67 @@ keys q
 keys F10
 wait_for treeset-exited 5
 check treeset_tmux2_quit "screen | grep -q treeset-exited" "$(screen | tail -3)"
+
+# (d) a deck opened with a field error: its problems first; Enter edits the card.
+printf '%s\n' 'TITLE   Bad mass' 'BODY    1           RIGID       1x' '+       0.1         0.1         0.01' \
+    'HINGE   1           0           0' 'HROT    1           0.0         0.0         1.0' 'TIME                1.0         0.01' > bad.dat
+start bad.dat
+wait_for "Opened bad.dat: 1 error(s)" 5
+check treeset_tmux2_open_problems "screen | grep -q '^> card 2: bad.dat:2:33: error: BODY 1 field MASS: expected a real, got \"1x\"' && screen | head -1 | grep -q 'opened *$'" \
+    "$(screen | head -6)"
+keys Enter
+wait_for "BODY ID: body ID" 5
+for a in "" "" 2.0 "" "" "" "" "" "" "" "" ""; do answer "$a"; done
+wait_for "[title (1)]" 5
+keys F2
+wait_for "the model is valid" 5
+keys F2
+wait_for "saved bad.dat" 5
+check treeset_tmux2_open_corrected "grep -q '^BODY    1           RIGID       2.0' bad.dat" "$(head -3 bad.dat)"
+keys F10
+wait_for treeset-exited 5
+
+# (e) an extension card from the menu: SNOISE for a sensor that has one already
+# is refused next to the field, with the simulation's message.
+printf '%s\n' 'BODY    1           RIGID       1.0' '+       0.1         0.1         0.01' 'HINGE   1           0           0' \
+    'HROT    1           0.0         0.0         1.0' 'SENSOR  1           TACH        1           1' \
+    'SNOISE  1           0.001                   0.01' 'TIME                1.0         0.01' > noise.dat
+start noise.dat
+wait_for "[title]" 5
+for _ in $(seq 30); do screen | grep -q '^> \[sensors' && break; keys Down; sleep 0.05; done
+keys a
+wait_for ">   SENSOR " 3
+keys Down
+wait_for ">   SNOISE " 3
+check treeset_tmux2_add_menu_snoise "screen | grep -q '^>   SNOISE   white noise on a sensor' && screen | grep -q '^  \[sensors\]'" "$(screen | tail -12)"
+keys Enter
+wait_for "SNOISE ID: sensor" 5
+text 1
+wait_for "duplicate SNOISE ID" 3
+check treeset_tmux2_sim_check_live "screen | grep -q '^  ! SNOISE 1 field ID: duplicate SNOISE ID, first given at line 6'" "$(screen | tail -10)"
+keys BSpace
+text 2
+wait_for "no sensor 2" 3
+check treeset_tmux2_help_line "screen | grep -q '^Help: ID: sensor; required; choose from: 1'" "$(screen | tail -6)"
+keys Escape
+wait_for "[title]" 5
+keys F5
+wait_for "What is connected to what" 5
+check treeset_tmux2_summary_extensions "screen | grep -q '^  S1 TACH measures hinge 1 DOF 1, noise 0.001 every 0.01 s'" "$(screen | tail -6)"
+tm kill-server 2>/dev/null
+
+# (f) a treeflx beam pasted into a deck (its header kept): Enter on its BODY
+# card offers to compute it again, the recorded data as defaults.
+"$BIN/treeflx" --length 2 --ei 1e4 --gj 5e3 --ea 1e7 --mass-per-length 1.5 --elements 2 --modes 2 --body 1 -o beam.flx 2>/dev/null
+{ printf 'BODY    1           FLEX\n'; cat beam.flx; printf 'HINGE   1           0           0\nTIME                1.0         0.01\n'; } > pasted.dat
+start pasted.dat
+wait_for "[bodies (1)]" 5
+keys Down Down
+wait_for ">        1 BODY 1 FLEX" 3
+keys Enter
+wait_for "is a beam made by treeset or treeflx" 5
+check treeset_tmux2_recompute_offer "screen | grep -q 'BODY 1 is a beam made by treeset or treeflx: change the beam data'" "$(screen | tail -10)"
+answer ""
+wait_for "BODY 1 beam LENGTH" 5
+check treeset_tmux2_recompute_defaults "screen | grep -q 'Enter takes the default: 2.0'" "$(screen | tail -12)"
+tm kill-server 2>/dev/null
