@@ -204,10 +204,13 @@ void Reader::startCard(int fileIndex, int lineIndex, Open& open, bool bad) {
                                      "and the first field starts in column 9 (or write {},... in free field)",
                                      card.name, text[stray], stray + 1, card.name));
             card.bad = true;
-        } else if (text.size() > static_cast<size_t>(kFixedWidth)) {
+        } else if (line.text.size() > static_cast<size_t>(kFixedWidth)) {
+            // §1: the length counts trailing blanks too
             diags_.error({df.path, line.number, kFixedWidth + 1},
-                         fmt::format("{} card: line longer than 80 columns in fixed format "
-                                     "(use free-field form for wide values)", card.name));
+                         fmt::format("{} card: line longer than 80 columns in fixed format {}", card.name,
+                                     text.size() > static_cast<size_t>(kFixedWidth)
+                                         ? "(use free-field form for wide values)"
+                                         : "(blanks after column 80: remove them)"));
             card.bad = true;
         }
         sliceFixed(card, line, df.path, kNameWidth);
@@ -248,10 +251,12 @@ void Reader::continueCard(int fileIndex, int lineIndex, Open& open, bool bad) {
         diags_.error({df.path, line.number, static_cast<int>(comma) + 1},
                      fmt::format("{} card: a free-field continuation line starts with \"+,\"", card.name));
         card.bad = true;
-    } else if (text.size() > static_cast<size_t>(kFixedWidth)) {
+    } else if (line.text.size() > static_cast<size_t>(kFixedWidth)) {
         diags_.error({df.path, line.number, kFixedWidth + 1},
-                     fmt::format("{} card: continuation line longer than 80 columns in fixed format "
-                                 "(use free-field form for wide values)", card.name));
+                     fmt::format("{} card: continuation line longer than 80 columns in fixed format {}", card.name,
+                                 text.size() > static_cast<size_t>(kFixedWidth)
+                                     ? "(use free-field form for wide values)"
+                                     : "(blanks after column 80: remove them)"));
         card.bad = true;
     }
     sliceFixed(card, line, df.path, kNameWidth);

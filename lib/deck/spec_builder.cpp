@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 #include <fmt/format.h>
 #include "deck/cards.hpp"
@@ -570,7 +571,7 @@ void buildTime(CardFields& c, ModelSpec& s) {
 void buildOutput(CardFields& c, ModelSpec& s) {
     for (int i = 0; i < 6 && i < c.size(); ++i) {
         std::optional<std::string> name = textOrBlank(c, i, fieldName(*c.def(), i));
-        if (name) s.outputs.push_back({*name, c.loc(i)});
+        if (name) s.outputs.push_back({*name, c.loc(i), c.origin().card});
     }
 }
 
@@ -750,6 +751,41 @@ void buildUserLib(const Deck& deck, const Card& card, ModelSpec& s, Diagnostics&
     s.userlibs.push_back(std::move(u));
 }
 
+// One card into the spec: TITLE, USERLIB, or the builder of its name.
+void buildCard(const Deck& deck, const Card& card, ModelSpec& spec, Diagnostics& diags) {
+    if (card.name == "TITLE") {
+        spec.title = card.text;
+        spec.titleLoc = card.loc;
+        return;
+    }
+    if (card.name == "USERLIB") {
+        buildUserLib(deck, card, spec, diags);
+        return;
+    }
+    const CardDef* def = findCardDef(card.name);
+    auto b = builders().find(card.name);
+    if (!def || b == builders().end()) {
+        diags.error(card.loc, fmt::format("unknown card \"{}\"", card.name));
+        return;
+    }
+    CardFields fields(card, def, diags);
+    checkExtraFields(fields);
+    b->second(fields, spec);
+}
+
+// Cards refused by a field error stay in the spec with the defaults of their bad
+// fields (so that what refers to them still finds them), except the cards whose
+// entries have a structure their fields size (lists, matrices, tables, signal
+// names): those leave the spec, so that the cross-card checks never see a half-built one.
+void dropRefused(ModelSpec& s, const std::set<std::pair<std::string, int>>& refused) {
+    if (refused.empty()) return;
+    auto isRefused = [&](const SourceLoc& at) { return refused.count({at.file, at.line}) > 0; };
+    auto list = [&](auto& v) { std::erase_if(v, [&](const auto& x) { return isRefused(x.src.card); }); };
+    list(s.funcs); list(s.tfs); list(s.ss); list(s.sums); list(s.limits); list(s.users); list(s.userpars);
+    list(s.userlibs); list(s.connects); list(s.freqresp); list(s.gstiff);
+    std::erase_if(s.outputs, [&](const OutputSpec& o) { return isRefused(o.card); });
+}
+
 }  // namespace
 
 ModelSpec buildSpec(const Deck& deck, Diagnostics& diags) {
@@ -761,37 +797,37 @@ ModelSpec buildSpec(const Deck& deck, Diagnostics& diags) {
     // §1: TITLE, GRAVITY, INTEG, TIME and LINEAR appear at most once.
     std::map<std::string, SourceLoc> once;
     for (const char* n : {"TITLE", "GRAVITY", "INTEG", "TIME", "LINEAR"}) once[n] = {};
+    // Cards with a field error (dropRefused says what becomes of them).
+    std::set<std::pair<std::string, int>> refused;
     for (const Card& card : deck.cards) {
-        if (card.bad) continue;
         auto o = once.find(card.name);
         if (o != once.end()) {
             if (o->second.line != 0) {
                 diags.error(card.loc, fmt::format("second {} card: {} appears at most once (the first is at {}:{})",
                                                   card.name, card.name, o->second.file, o->second.line));
+                // its fields are still checked, into a spec that is thrown away
+                ModelSpec scratch;
+                scratch.topFile = spec.topFile;
+                scratch.deckDir = spec.deckDir;
+                if (!card.bad) buildCard(deck, card, scratch, diags);
                 continue;
             }
             o->second = card.loc;
         }
         if (card.name == "INCLUDE") continue;
-        if (card.name == "TITLE") {
-            spec.title = card.text;
-            spec.titleLoc = card.loc;
+        if (card.bad) {
+            // its line was refused (a TAB, a control character, a long line): read
+            // what it says anyway, quietly, so that the cards it defines exist
+            Diagnostics quiet;
+            buildCard(deck, card, spec, quiet);
+            refused.insert({card.loc.file, card.loc.line});
             continue;
         }
-        if (card.name == "USERLIB") {
-            buildUserLib(deck, card, spec, diags);
-            continue;
-        }
-        const CardDef* def = findCardDef(card.name);
-        auto b = builders().find(card.name);
-        if (!def || b == builders().end()) {
-            diags.error(card.loc, fmt::format("unknown card \"{}\"", card.name));
-            continue;
-        }
-        CardFields fields(card, def, diags);
-        checkExtraFields(fields);
-        b->second(fields, spec);
+        const int errorsBefore = diags.errorCount();
+        buildCard(deck, card, spec, diags);
+        if (diags.errorCount() > errorsBefore) refused.insert({card.loc.file, card.loc.line});
     }
+    dropRefused(spec, refused);
     bool topRead = !deck.files.empty() && !deck.files[0].canonical.empty();
     if (topRead && once["TIME"].line == 0)
         diags.error(spec.topFile, "missing TIME card (TIME T0 TF PRINTDT is required)");

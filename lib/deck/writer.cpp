@@ -78,7 +78,7 @@ std::string writeDeck(const Deck& deck) {
     for (const Line& line : deck.files[0].lines) {
         switch (line.kind) {
         case LineKind::Blank: out += "\n"; continue;
-        case LineKind::Comment:
+        case LineKind::Comment: out += line.text + "\n"; continue;   // kept as written, blanks too
         case LineKind::Bad: out += rtrimmed(line.text) + "\n"; continue;
         case LineKind::Card:
         case LineKind::Continuation: break;

@@ -287,6 +287,7 @@ struct TimeSpec {            // TIME T0 TF PRINTDT
 struct OutputSpec {          // OUTPUT name… (one entry per name, in order)
     std::string name;        // upper case
     SourceLoc loc;
+    SourceLoc card;          // column 1 of the OUTPUT card
 };
 
 struct LinearSpec {          // LINEAR TLIN DELTA MODE

@@ -35,17 +35,17 @@ Eigen::Vector3d vec(const Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 // ---------------------------------------------------------------- duplicates
 
-// Reports every card whose key was seen on an earlier card (§1 Keys), at field
-// `field` of the later card. `label(card)` gives "NODE 1 2 field NODE".
+// Reports every card whose key was seen on an earlier card (§1 Keys), at column 1
+// of the later card (an error about a whole card). `label(card)` gives
+// "NODE 1 2 field NODE".
 template <class T, class KeyFn, class LabelFn>
-void checkDuplicates(Ctx& c, const std::vector<T>& cards, KeyFn key, int field, LabelFn label,
-                     const char* keyName) {
+void checkDuplicates(Ctx& c, const std::vector<T>& cards, KeyFn key, LabelFn label, const char* keyName) {
     using Key = decltype(key(cards.front()));
     std::map<Key, const Origin*> seen;
     for (const T& card : cards) {
         auto [it, fresh] = seen.emplace(key(card), &card.src);
         if (!fresh)
-            c.error(card.src, field, fmt::format("{}: duplicate {}, first given at {}", label(card),
+            c.error(card.src, -1, fmt::format("{}: duplicate {}, first given at {}", label(card),
                                                  keyName, lineOf(*it->second, card.src)));
     }
 }
@@ -66,7 +66,7 @@ void checkBlockIds(Ctx& c) {
         if (all[i].id != all[i - 1].id) continue;
         size_t first = i - 1;
         while (first > 0 && all[first - 1].id == all[i].id) --first;
-        c.error(*all[i].src, 0, fmt::format("{} {} field ID: controller block {} already defined by {} at {}",
+        c.error(*all[i].src, -1, fmt::format("{} {} field ID: controller block {} already defined by {} at {}",
                                             all[i].card, all[i].id, all[i].id, all[first].card,
                                             lineOf(*all[first].src, *all[i].src)));
     }
@@ -79,54 +79,54 @@ std::tuple<char, int, int> signalKey(const SignalName& s) {
 void checkAllDuplicates(Ctx& c) {
     const ModelSpec& s = c.spec;
     auto byId = [](const auto& x) { return x.id; };
-    checkDuplicates(c, s.bodies, byId, 0, [](const BodySpec& b) { return fmt::format("BODY {} field ID", b.id); }, "BODY ID");
-    checkDuplicates(c, s.nodes, [](const NodeSpec& n) { return std::pair(n.body, n.node); }, 1,
+    checkDuplicates(c, s.bodies, byId, [](const BodySpec& b) { return fmt::format("BODY {} field ID", b.id); }, "BODY ID");
+    checkDuplicates(c, s.nodes, [](const NodeSpec& n) { return std::pair(n.body, n.node); },
                     [](const NodeSpec& n) { return fmt::format("NODE {} {} field NODE", n.body, n.node); }, "key (BODY, NODE)");
-    checkDuplicates(c, s.modes, [](const ModeSpec& m) { return std::pair(m.body, m.mode); }, 1,
+    checkDuplicates(c, s.modes, [](const ModeSpec& m) { return std::pair(m.body, m.mode); },
                     [](const ModeSpec& m) { return fmt::format("MODE {} {} field MODE", m.body, m.mode); }, "key (BODY, MODE)");
-    checkDuplicates(c, s.minit, [](const MInitSpec& m) { return std::pair(m.body, m.mode); }, 1,
+    checkDuplicates(c, s.minit, [](const MInitSpec& m) { return std::pair(m.body, m.mode); },
                     [](const MInitSpec& m) { return fmt::format("MINIT {} {} field MODE", m.body, m.mode); }, "key (BODY, MODE)");
-    checkDuplicates(c, s.shapes, [](const ShapeSpec& h) { return std::tuple(h.body, h.mode, h.node); }, 2,
+    checkDuplicates(c, s.shapes, [](const ShapeSpec& h) { return std::tuple(h.body, h.mode, h.node); },
                     [](const ShapeSpec& h) { return fmt::format("SHAPE {} {} {} field NODE", h.body, h.mode, h.node); },
                     "key (BODY, MODE, NODE)");
     // Entry (I, J) is also entry (J, I) (§3 MSTIFF).
-    checkDuplicates(c, s.mstiff, [](const MStiffSpec& m) { return std::tuple(m.body, std::min(m.i, m.j), std::max(m.i, m.j)); }, 2,
+    checkDuplicates(c, s.mstiff, [](const MStiffSpec& m) { return std::tuple(m.body, std::min(m.i, m.j), std::max(m.i, m.j)); },
                     [](const MStiffSpec& m) { return fmt::format("MSTIFF {} {} {} field J", m.body, m.i, m.j); },
                     "key (BODY, I, J)");
     // GSTIFF entry (I, J) is also entry (J, I); inertia loads have node -1.
     checkDuplicates(c, s.gstiff, [](const GStiffSpec& g) {
-        return std::tuple(g.body, static_cast<int>(g.load), g.node, std::min(g.i, g.j), std::max(g.i, g.j)); }, 4,
+        return std::tuple(g.body, static_cast<int>(g.load), g.node, std::min(g.i, g.j), std::max(g.i, g.j)); },
                     [](const GStiffSpec& g) { return fmt::format("GSTIFF {} {} field J", g.body, kGsLoadNames[static_cast<int>(g.load)]); },
                     "key (BODY, LOAD, NODE, I, J)");
-    checkDuplicates(c, s.geomstif, [](const GeomStiffSpec& g) { return g.body; }, 0,
+    checkDuplicates(c, s.geomstif, [](const GeomStiffSpec& g) { return g.body; },
                     [](const GeomStiffSpec& g) { return fmt::format("GEOMSTIF {} field BODY", g.body); }, "GEOMSTIF BODY");
-    checkDuplicates(c, s.hinges, [](const HingeSpec& h) { return h.id; }, 0,
+    checkDuplicates(c, s.hinges, [](const HingeSpec& h) { return h.id; },
                     [](const HingeSpec& h) { return fmt::format("HINGE {} field ID", h.id); }, "HINGE ID");
-    checkDuplicates(c, s.hframe, [](const HFrameSpec& h) { return h.hinge; }, 0,
+    checkDuplicates(c, s.hframe, [](const HFrameSpec& h) { return h.hinge; },
                     [](const HFrameSpec& h) { return fmt::format("HFRAME {} field ID", h.hinge); }, "HFRAME ID");
-    checkDuplicates(c, s.hpoint, [](const HPointSpec& h) { return h.hinge; }, 0,
+    checkDuplicates(c, s.hpoint, [](const HPointSpec& h) { return h.hinge; },
                     [](const HPointSpec& h) { return fmt::format("HPOINT {} field ID", h.hinge); }, "HPOINT ID");
-    checkDuplicates(c, s.hquat, [](const HQuatSpec& h) { return h.hinge; }, 0,
+    checkDuplicates(c, s.hquat, [](const HQuatSpec& h) { return h.hinge; },
                     [](const HQuatSpec& h) { return fmt::format("HQUAT {} field ID", h.hinge); }, "HQUAT ID");
-    checkDuplicates(c, s.hspring, [](const HSpringSpec& h) { return std::pair(h.hinge, h.dof); }, 1,
+    checkDuplicates(c, s.hspring, [](const HSpringSpec& h) { return std::pair(h.hinge, h.dof); },
                     [](const HSpringSpec& h) { return fmt::format("HSPRING {} {} field DOF", h.hinge, h.dof); }, "key (ID, DOF)");
-    checkDuplicates(c, s.hinit, [](const HInitSpec& h) { return std::pair(h.hinge, h.dof); }, 1,
+    checkDuplicates(c, s.hinit, [](const HInitSpec& h) { return std::pair(h.hinge, h.dof); },
                     [](const HInitSpec& h) { return fmt::format("HINIT {} {} field DOF", h.hinge, h.dof); }, "key (ID, DOF)");
-    checkDuplicates(c, s.hpresc, [](const HPrescSpec& h) { return std::pair(h.hinge, h.dof); }, 1,
+    checkDuplicates(c, s.hpresc, [](const HPrescSpec& h) { return std::pair(h.hinge, h.dof); },
                     [](const HPrescSpec& h) { return fmt::format("HPRESC {} {} field DOF", h.hinge, h.dof); }, "key (ID, DOF)");
-    checkDuplicates(c, s.springs, byId, 0, [](const SpringSpec& x) { return fmt::format("SPRING {} field ID", x.id); }, "SPRING ID");
-    checkDuplicates(c, s.bushings, byId, 0, [](const BushingSpec& x) { return fmt::format("BUSHING {} field ID", x.id); }, "BUSHING ID");
-    checkDuplicates(c, s.funcs, byId, 0, [](const FuncSpec& x) { return fmt::format("FUNC {} field ID", x.id); }, "FUNC ID");
-    checkDuplicates(c, s.sensors, byId, 0, [](const SensorSpec& x) { return fmt::format("SENSOR {} field ID", x.id); }, "SENSOR ID");
-    checkDuplicates(c, s.actuators, byId, 0, [](const ActuatorSpec& x) { return fmt::format("ACTUATOR {} field ID", x.id); }, "ACTUATOR ID");
-    checkDuplicates(c, s.winit, [](const WInitSpec& w) { return w.actuator; }, 0,
+    checkDuplicates(c, s.springs, byId, [](const SpringSpec& x) { return fmt::format("SPRING {} field ID", x.id); }, "SPRING ID");
+    checkDuplicates(c, s.bushings, byId, [](const BushingSpec& x) { return fmt::format("BUSHING {} field ID", x.id); }, "BUSHING ID");
+    checkDuplicates(c, s.funcs, byId, [](const FuncSpec& x) { return fmt::format("FUNC {} field ID", x.id); }, "FUNC ID");
+    checkDuplicates(c, s.sensors, byId, [](const SensorSpec& x) { return fmt::format("SENSOR {} field ID", x.id); }, "SENSOR ID");
+    checkDuplicates(c, s.actuators, byId, [](const ActuatorSpec& x) { return fmt::format("ACTUATOR {} field ID", x.id); }, "ACTUATOR ID");
+    checkDuplicates(c, s.winit, [](const WInitSpec& w) { return w.actuator; },
                     [](const WInitSpec& w) { return fmt::format("WINIT {} field ID", w.actuator); }, "WINIT ID");
-    checkDuplicates(c, s.connects, [](const ConnectSpec& k) { return std::pair(signalKey(k.from), signalKey(k.to)); }, 1,
+    checkDuplicates(c, s.connects, [](const ConnectSpec& k) { return std::pair(signalKey(k.from), signalKey(k.to)); },
                     [](const ConnectSpec& k) { return fmt::format("CONNECT {} {} field TO", k.from.text, k.to.text); },
                     "key (FROM, TO)");
-    checkDuplicates(c, s.users, byId, 0, [](const UserSpec& x) { return fmt::format("USER {} field ID", x.id); }, "USER ID");
-    checkDuplicates(c, s.userpars, byId, 0, [](const UserParSpec& x) { return fmt::format("USERPAR {} field ID", x.id); }, "USERPAR ID");
-    checkDuplicates(c, s.userlibs, byId, 0, [](const UserLibSpec& x) { return fmt::format("USERLIB {} field ID", x.id); }, "USERLIB ID");
+    checkDuplicates(c, s.users, byId, [](const UserSpec& x) { return fmt::format("USER {} field ID", x.id); }, "USER ID");
+    checkDuplicates(c, s.userpars, byId, [](const UserParSpec& x) { return fmt::format("USERPAR {} field ID", x.id); }, "USERPAR ID");
+    checkDuplicates(c, s.userlibs, byId, [](const UserLibSpec& x) { return fmt::format("USERLIB {} field ID", x.id); }, "USERLIB ID");
     checkBlockIds(c);
 }
 
@@ -328,7 +328,7 @@ void checkHingeCards(Ctx& c) {
         const HingeSpec* h = dofHinge(c, "HSPRING", k.src, k.hinge, k.dof);
         if (h && isSphereRot(*h, k.dof))
             c.error(k.src, 1, fmt::format("HSPRING {} {} field DOF: DOF {} is a SPHERE rotation; HSPRING is for GIMBAL rotations and translations", k.hinge, k.dof, k.dof));
-        if (k.c < 0) c.error(k.src, 3, fmt::format("HSPRING {} {} field C: damping must not be negative, got {}", k.hinge, k.dof, k.c));
+        if (k.c < 0) c.warning(k.src, 3, fmt::format("HSPRING {} {} field C: negative damping {} feeds energy into DOF {}", k.hinge, k.dof, k.c, k.dof));
         if (k.k < 0) c.warning(k.src, 2, fmt::format("HSPRING {} {} field K: negative stiffness {} makes DOF {} statically unstable", k.hinge, k.dof, k.k, k.dof));
     }
     for (const HInitSpec& i : s.hinit) {
@@ -432,15 +432,18 @@ void checkBodies(Ctx& c) {
     const ModelSpec& s = c.spec;
     for (const BodySpec& b : s.bodies) {
         if (b.type == BodyType::Rigid) {
-            if (!(b.mass > 0)) c.error(b.src, 2, fmt::format("BODY {} field MASS: mass must be positive, got {}", b.id, b.mass));
+            // a massless body is legal (an intermediate frame, a gimbal ring): if
+            // nothing outboard gives its DOFs inertia, the run stops on a
+            // singular mass matrix, naming the DOF
+            if (!(b.mass >= 0)) c.error(b.src, 2, fmt::format("BODY {} field MASS: mass must not be negative, got {}", b.id, b.mass));
             std::string why = inertiaProblem(b.inertia);
             if (!why.empty()) c.error(b.src, 6, fmt::format("BODY {} field IXX: {}", b.id, why));
             continue;
         }
         double total = 0;
         for (const NodeSpec& n : s.nodes) if (n.body == b.id) total += n.mass;
-        if (!(total > 0))
-            c.error(b.src, 2, fmt::format("BODY {} field MASS: a FLEX body's total mass (sum of its NODE masses) must be positive, got {}", b.id, total));
+        if (total == 0 && modeCount(s, b.id) > 0)
+            c.warning(b.src, 2, fmt::format("BODY {} field MASS: a FLEX body without mass (its NODE masses are 0): its modes have no modal mass, and the mass matrix is singular", b.id));
     }
     for (const NodeSpec& n : s.nodes) {
         const BodySpec* b = findBody(s, n.body);
@@ -492,10 +495,10 @@ void checkMStiffMatrices(Ctx& c) {
         double kmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
         double cmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(C, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
         if (kmin < -1e-9 * std::max(K.cwiseAbs().maxCoeff(), 1e-300))
-            c.error(first.src, 3, fmt::format("MSTIFF {} {} {} field K: the modal stiffness matrix of body {} is not positive semi-definite (eigenvalue {:.6g})",
+            c.warning(first.src, 3, fmt::format("MSTIFF {} {} {} field K: the modal stiffness matrix of body {} is not positive semi-definite (eigenvalue {:.6g}): the body is statically unstable",
                                               first.body, first.i, first.j, body, kmin));
         if (cmin < -1e-9 * std::max(C.cwiseAbs().maxCoeff(), 1e-300))
-            c.error(first.src, 4, fmt::format("MSTIFF {} {} {} field C: the modal damping matrix of body {} is not positive semi-definite (eigenvalue {:.6g})",
+            c.warning(first.src, 4, fmt::format("MSTIFF {} {} {} field C: the modal damping matrix of body {} is not positive semi-definite (eigenvalue {:.6g}): it feeds energy into the modes",
                                               first.body, first.i, first.j, body, cmin));
     }
 }
@@ -534,7 +537,7 @@ void checkFlex(Ctx& c) {
             c.error(m.src, 1, fmt::format("MODE {} field MODE: body {} has {} MODE cards, so its modes are numbered 1..{}, got {}",
                                           key, m.body, nm, nm, m.mode));
         if (m.freq < 0) c.error(m.src, 2, fmt::format("MODE {} field FREQ: frequency must not be negative, got {}", key, m.freq));
-        if (m.zeta < 0) c.error(m.src, 3, fmt::format("MODE {} field ZETA: damping ratio must not be negative, got {}", key, m.zeta));
+        if (m.zeta < 0) c.warning(m.src, 3, fmt::format("MODE {} field ZETA: negative damping ratio {} makes the mode grow", key, m.zeta));
     }
     for (const ShapeSpec& h : s.shapes) {
         std::string key = fmt::format("{} {} {}", h.body, h.mode, h.node);
@@ -556,8 +559,7 @@ void checkFlex(Ctx& c) {
         if (!flexBody(c, "MSTIFF", m.src, m.body, key)) continue;
         if (!modeExists(s, m.body, m.i)) c.error(m.src, 1, fmt::format("MSTIFF {} field I: body {} has no MODE {}", key, m.body, m.i));
         if (!modeExists(s, m.body, m.j)) c.error(m.src, 2, fmt::format("MSTIFF {} field J: body {} has no MODE {}", key, m.body, m.j));
-        if (m.i == m.j && m.k < 0) c.error(m.src, 3, fmt::format("MSTIFF {} field K: diagonal stiffness must not be negative, got {}", key, m.k));
-        if (m.i == m.j && m.c < 0) c.error(m.src, 4, fmt::format("MSTIFF {} field C: diagonal damping must not be negative, got {}", key, m.c));
+        // negative diagonal entries: the matrices' check below warns
     }
     checkMStiffMatrices(c);
     checkGeometricStiffness(c);
@@ -591,8 +593,8 @@ void checkSprings(Ctx& c) {
         ok = checkNodeRef(c, k.src, label, 3, "BODY2", "NODE2", k.body2, k.node2) && ok;
         if (ok && k.body1 == k.body2 && k.node1 == k.node2)
             c.error(k.src, 4, fmt::format("{} field NODE2: both ends are node {} of body {}", label, k.node2, k.body2));
-        if (k.k < 0) c.error(k.src, 5, fmt::format("{} field K: stiffness must not be negative, got {}", label, k.k));
-        if (k.c < 0) c.error(k.src, 6, fmt::format("{} field C: damping must not be negative, got {}", label, k.c));
+        if (k.k < 0) c.warning(k.src, 5, fmt::format("{} field K: negative stiffness {} pushes the nodes apart", label, k.k));
+        if (k.c < 0) c.warning(k.src, 6, fmt::format("{} field C: negative damping {} feeds energy into the motion", label, k.c));
         if (k.l0 && *k.l0 < 0) c.error(k.src, 7, fmt::format("{} field L0: free length must not be negative, got {}", label, *k.l0));
     }
     static const char* kNames[] = {"KX", "KY", "KZ", "KRX", "KRY", "KRZ"};
@@ -606,8 +608,8 @@ void checkSprings(Ctx& c) {
         for (int i = 0; i < 6; ++i) {
             double k = i < 3 ? b.k[i] : b.kr[i - 3];
             double d = i < 3 ? b.c[i] : b.cr[i - 3];
-            if (k < 0) c.error(b.src, 6 + i, fmt::format("{} field {}: stiffness must not be negative, got {}", label, kNames[i], k));
-            if (d < 0) c.error(b.src, 12 + i, fmt::format("{} field {}: damping must not be negative, got {}", label, cNames[i], d));
+            if (k < 0) c.warning(b.src, 6 + i, fmt::format("{} field {}: negative stiffness {} is statically unstable", label, kNames[i], k));
+            if (d < 0) c.warning(b.src, 12 + i, fmt::format("{} field {}: negative damping {} feeds energy into the motion", label, cNames[i], d));
         }
     }
 }
@@ -858,10 +860,10 @@ void checkRealism(const ModelSpec& spec, Diagnostics& diags) {
                                           j.actuator, j.actuator));
     }
     auto sensorKey = [](const auto& x) { return x.sensor; };
-    checkDuplicates(c, spec.snoise, sensorKey, 0, [](const SNoiseSpec& x) { return fmt::format("SNOISE {} field ID", x.sensor); }, "SNOISE ID");
-    checkDuplicates(c, spec.squant, sensorKey, 0, [](const SQuantSpec& x) { return fmt::format("SQUANT {} field ID", x.sensor); }, "SQUANT ID");
-    checkDuplicates(c, spec.slag, sensorKey, 0, [](const SLagSpec& x) { return fmt::format("SLAG {} field ID", x.sensor); }, "SLAG ID");
-    checkDuplicates(c, spec.jetlogic, [](const JetLogicSpec& x) { return x.actuator; }, 0,
+    checkDuplicates(c, spec.snoise, sensorKey, [](const SNoiseSpec& x) { return fmt::format("SNOISE {} field ID", x.sensor); }, "SNOISE ID");
+    checkDuplicates(c, spec.squant, sensorKey, [](const SQuantSpec& x) { return fmt::format("SQUANT {} field ID", x.sensor); }, "SQUANT ID");
+    checkDuplicates(c, spec.slag, sensorKey, [](const SLagSpec& x) { return fmt::format("SLAG {} field ID", x.sensor); }, "SLAG ID");
+    checkDuplicates(c, spec.jetlogic, [](const JetLogicSpec& x) { return x.actuator; },
                     [](const JetLogicSpec& x) { return fmt::format("JETLOGIC {} field ID", x.actuator); }, "JETLOGIC ID");
 }
 
@@ -883,6 +885,20 @@ void validate(const ModelSpec& spec, Diagnostics& diags) {
     checkBlocks(c);
     checkRunControl(c);
     warnUnusedNodes(c);
+}
+
+void validateBuilt(const ModelSpec& spec, Diagnostics& diags) {
+    if (!diags.hasErrors()) {
+        validate(spec, diags);
+        return;
+    }
+    std::set<std::pair<std::string, int>> errorLines;
+    for (const Diagnostic& d : diags.all())
+        if (d.severity == Severity::Error) errorLines.insert({d.loc.file, d.loc.line});
+    Diagnostics more;
+    validate(spec, more);
+    for (const Diagnostic& d : more.all())
+        if (d.severity == Severity::Error && !errorLines.count({d.loc.file, d.loc.line})) diags.error(d.loc, d.message);
 }
 
 }  // namespace tt

@@ -172,9 +172,10 @@ std::string tables(const History& h) {
 }  // namespace
 
 std::string listingText(const Deck& deck, const ModelSpec& spec, const Model& m, const History& h,
-                        const std::string& extra) {
+                        const std::string& extra, const std::string& warnings) {
     std::string s = rule('=') + fmt::format("TREETOPS  {}\n", spec.title) + rule('=');
     s += deckEcho(deck);
+    if (!warnings.empty()) s += rule('=') + "WARNINGS\n" + rule('=') + warnings;
     std::ostringstream summary;
     printSummary(spec, summary);
     s += rule('=') + "MODEL SUMMARY\n" + rule('=') + summary.str();

@@ -40,8 +40,9 @@ ModalIntegrals modalIntegrals(const Model& m, const Body& b);
 // (modal frequencies, the modal integrals above).
 std::string modelDataText(const Model& m);
 
-// The whole listing.
+// The whole listing; `warnings` (the deck's warnings, one per line as on stderr)
+// get a section after the deck echo.
 std::string listingText(const Deck& deck, const ModelSpec& spec, const Model& m, const History& h,
-                        const std::string& extra = "");
+                        const std::string& extra = "", const std::string& warnings = "");
 
 }  // namespace tt

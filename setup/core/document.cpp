@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
+#include "deck/cards.hpp"
 #include "deck/document.hpp"
 #include "model/validate.hpp"
 
@@ -169,7 +170,7 @@ Diagnostics Document::check() const {
     Diagnostics diags;
     DeckPtr d = deck(diags);
     ModelSpec spec = buildSpec(*d, diags);
-    if (!diags.hasErrors()) validate(spec, diags);
+    validateBuilt(spec, diags);
     return diags;
 }
 
@@ -237,13 +238,14 @@ std::vector<std::string> Document::fieldErrors(const Item& card, int field, int 
     Diagnostics ignored;
     DeckPtr d = probe.deck(ignored);
     int item = 0;
-    SourceLoc loc;
+    SourceLoc loc, cardLoc;
     bool found = false;
     for (const Card& k : d->cards) {
         if (k.file != 0) continue;
         while (item < static_cast<int>(probe.items_.size()) && !probe.items_[item].isCard()) ++item;
         if (item == at && field < static_cast<int>(k.fields.size())) {
             loc = k.fields[field].loc;
+            cardLoc = k.loc;
             found = true;
             break;
         }
@@ -251,10 +253,18 @@ std::vector<std::string> Document::fieldErrors(const Item& card, int field, int 
     }
     std::vector<std::string> out;
     if (!found) return out;
+    // An error about the whole card (a duplicate key) stands at its column 1 and
+    // names the key field: "… field ID: duplicate …".
+    const CardDef* def = findCardDef(c.name);
+    const std::string tag = def ? fmt::format(" field {}: ", fieldName(*def, field)) : std::string();
     Diagnostics diags = probe.checkNow();
-    for (const Diagnostic& g : diags.all())
-        if (g.severity == Severity::Error && g.loc.file == loc.file && g.loc.line == loc.line && g.loc.column == loc.column)
-            out.push_back(g.message);
+    for (const Diagnostic& g : diags.all()) {
+        if (g.severity != Severity::Error || g.loc.file != loc.file) continue;
+        const bool atField = g.loc.line == loc.line && g.loc.column == loc.column;
+        const bool wholeCard = !tag.empty() && g.loc.line == cardLoc.line && g.loc.column == 1 &&
+                               g.message.find(tag) != std::string::npos;
+        if (atField || wholeCard) out.push_back(g.message);
+    }
     return out;
 }
 

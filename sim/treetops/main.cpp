@@ -91,12 +91,15 @@ int main(int argc, char** argv) {
     tt::Diagnostics diags;
     tt::DeckPtr deck = tt::readDeck(deckPath, diags);
     tt::ModelSpec spec = tt::buildSpec(*deck, diags);
-    if (!diags.hasErrors()) tt::validate(spec, diags);
+    tt::validateBuilt(spec, diags);
     tt::Model model;
     if (!diags.hasErrors()) model = tt::buildModel(spec, diags);
     if (!diags.hasErrors()) tt::checkController(spec, model, diags);
     diags.print(std::cerr);
     if (diags.hasErrors()) return 2;
+    std::string warnings;   // repeated in the listing
+    for (const tt::Diagnostic& d : diags.all())
+        if (d.severity == tt::Severity::Warning) warnings += d.format() + "\n";
     if (check) {
         tt::printSummary(spec, std::cout);
         return 0;
@@ -105,7 +108,9 @@ int main(int argc, char** argv) {
     if (prefix.empty()) prefix = defaultPrefix(deckPath);
     const std::string outPath = prefix + ".out", csvPath = prefix + ".csv";
     const std::string linPath = prefix + ".lin", mPath = prefix + ".m";
-    for (const std::string& target : {outPath, csvPath, linPath, mPath})
+    std::vector<std::string> targets{outPath, csvPath};
+    if (spec.linear) targets.insert(targets.end(), {linPath, mPath});   // written only for a LINEAR card
+    for (const std::string& target : targets)
         for (const std::string& in : tt::deckFiles(*deck))
             if (tt::canonicalTarget(target) == in) {
                 std::cerr << "treetops: error: output file " << target << " would overwrite the deck file " << in
@@ -131,7 +136,7 @@ int main(int argc, char** argv) {
         lin.failure = "the simulation stopped before TLIN";
     }
     std::string err = tt::writeFileAtomic(csvPath, tt::csvText(hist));
-    if (err.empty()) err = tt::writeFileAtomic(outPath, tt::listingText(*deck, spec, model, hist));
+    if (err.empty()) err = tt::writeFileAtomic(outPath, tt::listingText(*deck, spec, model, hist, "", warnings));
     if (err.empty() && spec.linear) {
         err = tt::writeFileAtomic(linPath, tt::linText(lin, spec.title, tt::frequencyResponses(spec, lin)));
         if (err.empty() && lin.failure.empty()) err = tt::writeFileAtomic(mPath, tt::mText(lin, spec.title));

@@ -209,6 +209,27 @@ for deck in X.csv Y.out; do
 done
 ls "$T/o" | grep -qv -E '^(X\.csv|Y\.out)$' && fail "overwrite" "stray files: $(ls "$T/o" | tr '\n' ' ')" ||
     pass "overwrite" "no other file in the deck's folder"
+# a deck named X.lin without a LINEAR card: no .lin or .m is written, so it runs
+mkdir -p "$T/l"
+cp data/pendulum.dat "$T/l/Z.lin"
+before=$(sum "$T/l/Z.lin")
+"$TT" "$T/l/Z.lin" > /dev/null 2> "$T/l.stderr"
+rc=$?
+if [ $rc -eq 0 ] && [ "$(sum "$T/l/Z.lin")" = "$before" ] && [ -s "$T/l/Z.out" ] && [ ! -e "$T/l/Z.m" ]; then
+    pass "overwrite" "deck Z.lin without LINEAR: runs, deck unchanged"
+else
+    fail "overwrite" "deck Z.lin without LINEAR: exit $rc: $(tr '\n' ' ' < "$T/l.stderr")"
+fi
+# with a LINEAR card it would be overwritten: refused
+printf 'LINEAR  0.0\n' >> "$T/l/Z.lin"
+before=$(sum "$T/l/Z.lin")
+"$TT" "$T/l/Z.lin" > /dev/null 2> "$T/l.stderr"
+rc=$?
+if [ $rc -eq 2 ] && [ "$(sum "$T/l/Z.lin")" = "$before" ] && grep -q overwrite "$T/l.stderr"; then
+    pass "overwrite" "deck Z.lin with LINEAR: exit 2, deck unchanged"
+else
+    fail "overwrite" "deck Z.lin with LINEAR: exit $rc: $(tr '\n' ' ' < "$T/l.stderr")"
+fi
 # through a symbolic link to the folder
 ln -s "$T/o" "$T/lnk"
 "$TT" "$T/o/X.csv" -o "$T/lnk/X" > /dev/null 2>&1

@@ -35,7 +35,7 @@ inline Loaded load(const std::string& text) {
     const std::string path = tempDeck(text);
     DeckPtr deck = readDeck(path, d);
     l.spec = buildSpec(*deck, d);
-    if (!d.hasErrors()) validate(l.spec, d);
+    validateBuilt(l.spec, d);
     if (!d.hasErrors()) l.model = buildModel(l.spec, d);
     std::ostringstream os;
     for (const Diagnostic& x : d.all())

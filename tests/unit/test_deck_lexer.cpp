@@ -59,13 +59,21 @@ TEST_CASE("deck lexer: a fixed-format line longer than 80 columns is an error") 
     parseInto(p, line + kTime);
     CHECK(p.hasError("deck.dat:1:81: error: GRAVITY card: line longer than 80 columns in fixed format "
                      "(use free-field form for wide values)"));
-    // Trailing blanks past column 80 are not text.
+    // Trailing blanks count (spec §1: a line longer than 80 columns is an error);
+    // a line of exactly 80 columns is not.
     Parsed q;
-    std::string ok = fixedLine("GRAVITY", {"0.0", "0.0", "-9.81"});
-    ok.pop_back();
-    ok += std::string(90, ' ') + "\n";
-    parseInto(q, ok + kTime);
-    CHECK(q.errors().empty());
+    std::string padded = fixedLine("GRAVITY", {"0.0", "0.0", "-9.81"});
+    padded.pop_back();
+    padded += std::string(90, ' ') + "\n";
+    parseInto(q, padded + kTime);
+    CHECK(q.hasError("deck.dat:1:81: error: GRAVITY card: line longer than 80 columns in fixed format "
+                     "(blanks after column 80: remove them)"));
+    Parsed r;
+    std::string full = fixedLine("GRAVITY", {"0.0", "0.0", "-9.81"});
+    full.pop_back();
+    full.resize(80, ' ');
+    parseInto(r, full + "\n" + kTime);
+    CHECK(r.errors().empty());
 }
 
 TEST_CASE("deck lexer: continuations, with comments and blank lines between") {
@@ -191,6 +199,14 @@ TEST_CASE("deck lexer: TABs, control characters and non-ASCII bytes are errors a
     Parsed q;
     parseInto(q, "TIME    0.0         1.0         0.1\r\n");
     CHECK(q.hasError("deck.dat:1:36: error: carriage return (DOS line ending) in the deck"));
+    // The TIME card is there, refused for its line ending only: no "missing TIME"
+    // on top (and no second TIME card when a second one follows).
+    CHECK(q.errors().size() == 1);
+    Parsed r;
+    parseInto(r, "TIME    0.0         1.0         0.1\r\nTIME    0.0         abc         0.1\n");
+    CHECK(r.hasError("deck.dat:2:1: error: second TIME card: TIME appears at most once (the first is at deck.dat:1)"));
+    // the second card's own fields are checked too (spec §1: every error)
+    CHECK(r.hasError("deck.dat:2:21: error: TIME field TF: expected a real, got \"abc\""));
 }
 
 TEST_CASE("deck lexer: a card name takes columns 1-8; stray text there is an error") {

@@ -139,10 +139,11 @@ TEST_CASE("deck writer: the normal form of a hand-written deck") {
     out = rewrite(dir, "deck.dat", d2);
     REQUIRE(!d2.hasErrors());
     // Names upper case in columns 1-8, values left-justified in 12 columns,
-    // blank fields blank, trailing blanks trimmed; GRAVITY needs 19 columns
-    // for one value, so that card is written in free-field form.
+    // blank fields blank, trailing blanks of cards trimmed (comments are kept as
+    // written, blanks too); GRAVITY needs 19 columns for one value, so that card
+    // is written in free-field form.
     CHECK(out ==
-          "$ comment kept\n"
+          "$ comment kept   \n"
           "BODY    1           RIGID       2500.0                  1.0\n"
           "\n"
           "+       0.5         1e-08       3.0\n"

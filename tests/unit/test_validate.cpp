@@ -23,13 +23,15 @@ TEST_CASE("validate: a plain pendulum has no errors or warnings") {
     CHECK_MESSAGE(d.warningCount() == 0, dump(d));
 }
 
-TEST_CASE("validate: RIGID mass must be positive, at field MASS") {
+TEST_CASE("validate: RIGID mass must not be negative, at field MASS; a massless body is legal") {
     ModelSpec s = pendulum();
     s.bodies[0].mass = -1;
     Diagnostics d = run(s);
-    CHECK_MESSAGE(hasError(d, 2, 33, "BODY 1 field MASS: mass must be positive, got -1"), dump(d));
+    CHECK_MESSAGE(hasError(d, 2, 33, "BODY 1 field MASS: mass must not be negative, got -1"), dump(d));
+    // spec §3 sets no lower bound but physics: a massless frame (a gimbal ring)
+    // is a model, not a deck error (its DOFs may get inertia from outboard)
     s.bodies[0].mass = 0;
-    CHECK(hasError(run(s), 2, 33, "BODY 1 field MASS"));
+    CHECK(run(s).errorCount() == 0);
 }
 
 TEST_CASE("validate: inertia principal moments and triangle inequality") {
@@ -55,7 +57,8 @@ TEST_CASE("validate: duplicate keys point at the second card and name the first'
     s.hinges[0].pnode = 2;
     s.hinges[0].parent = 0;
     Diagnostics d = run(s);
-    CHECK_MESSAGE(hasError(d, 11, 21, "NODE 1 2 field NODE: duplicate key (BODY, NODE), first given at line 10"), dump(d));
+    // spec §1: an error about a whole card (a duplicate key) points at its column 1
+    CHECK_MESSAGE(hasError(d, 11, 1, "NODE 1 2 field NODE: duplicate key (BODY, NODE), first given at line 10"), dump(d));
     CHECK(d.errorCount() == 1);
 }
 
@@ -68,8 +71,8 @@ TEST_CASE("validate: TF, SS, SUM and LIMIT share one ID space") {
     lim.id = 4; lim.lower = -1; lim.upper = 1; lim.src = org(12);
     s.limits.push_back(lim);
     Diagnostics d = run(s);
-    CHECK_MESSAGE(hasError(d, 12, 9, "LIMIT 4 field ID"), dump(d));
-    CHECK(hasError(d, 12, 9, "TF at line 10"));
+    CHECK_MESSAGE(hasError(d, 12, 1, "LIMIT 4 field ID"), dump(d));
+    CHECK(hasError(d, 12, 1, "TF at line 10"));
 }
 
 TEST_CASE("validate: every body has one hinge, every hinge a body, parents exist") {
@@ -221,29 +224,33 @@ TEST_CASE("validate: GIMBAL axes dependent at the initial angles") {
     CHECK(run(s).warningCount() == 0);
 }
 
-TEST_CASE("validate: negative damping is an error, negative HSPRING K a warning") {
+// spec §3–4 set no sign on K and C: negative values are models (a destabilizing
+// spring, an energy source), warned about, not refused.
+TEST_CASE("validate: negative stiffness and damping are warnings") {
     ModelSpec s = pendulum();
     HSpringSpec k;
     k.hinge = 1; k.dof = 1; k.k = -2; k.c = -0.1; k.src = org(10);
     s.hspring.push_back(k);
     Diagnostics d = run(s);
-    CHECK(hasError(d, 10, 45, "HSPRING 1 1 field C"));
+    CHECK(d.errorCount() == 0);
+    CHECK(hasWarning(d, 10, 45, "HSPRING 1 1 field C"));
     CHECK(hasWarning(d, 10, 33, "HSPRING 1 1 field K"));
 
     s = pendulum();
     SpringSpec sp;
     sp.id = 2; sp.body1 = 0; sp.node1 = 0; sp.body2 = 1; sp.node2 = 0; sp.k = 1; sp.c = -1; sp.src = org(10);
     s.springs.push_back(sp);
-    CHECK(hasError(run(s), 11, 9, "SPRING 2 field C"));
+    CHECK(hasWarning(run(s), 11, 9, "SPRING 2 field C"));
     s.springs[0].c = 0;
     s.springs[0].k = -1;
-    CHECK(hasError(run(s), 10, 69, "SPRING 2 field K"));
+    CHECK(hasWarning(run(s), 10, 69, "SPRING 2 field K"));
+    CHECK(run(s).errorCount() == 0);
 
     s = pendulum();
     BushingSpec b;
     b.id = 3; b.body1 = 0; b.body2 = 1; b.cr = {0, 0, -1}; b.src = org(10);
     s.bushings.push_back(b);
-    CHECK(hasError(run(s), 12, 69, "BUSHING 3 field CRZ"));   // field 17: third line, column 69
+    CHECK(hasWarning(run(s), 12, 69, "BUSHING 3 field CRZ"));   // field 17: third line, column 69
 }
 
 TEST_CASE("validate: connection and sensor references to bodies and nodes") {
@@ -478,7 +485,11 @@ TEST_CASE("validate: flexible body rules") {
     t.nodes[1].mass = 0.5;
     d = run(t);
     CHECK(hasError(d, 13, 69, "NODE 2 1 field MASS: node mass must not be negative"));
-    CHECK(hasError(d, 10, 33, "BODY 2 field MASS: a FLEX body's total mass"));
+    t.nodes[0].mass = 0;
+    t.nodes[1].mass = 0;
+    d = run(t);
+    CHECK(d.errorCount() == 0);
+    CHECK(hasWarning(d, 10, 33, "BODY 2 field MASS: a FLEX body without mass"));
 
     t = s;
     t.nodes.push_back(node(1, 3, {1, 0, 0}, 20, 2));   // mass on a RIGID body's node
@@ -497,10 +508,8 @@ TEST_CASE("validate: flexible body rules") {
     MStiffSpec k;
     k.body = 2; k.i = 1; k.j = 2; k.k = 5; k.src = org(22);
     t.mstiff.push_back(k);   // K = [[0,5],[5,0]]: eigenvalue −5
-    CHECK(hasError(run(t), 22, 45, "not positive semi-definite"));
-    k.i = 1; k.j = 1; k.k = -1; k.src = org(23);
-    t.mstiff.push_back(k);
-    CHECK(hasError(run(t), 23, 45, "MSTIFF 2 1 1 field K: diagonal stiffness"));
+    CHECK(hasWarning(run(t), 22, 45, "not positive semi-definite"));
+    CHECK(run(t).errorCount() == 0);
 }
 
 TEST_CASE("validate: run control") {
@@ -531,7 +540,7 @@ TEST_CASE("validate: run control") {
 
 TEST_CASE("validate: OUTPUT names must exist in the model") {
     ModelSpec s = pendulum();
-    auto out = [&](const char* name, int col) { s.outputs.push_back({name, {"t.dat", 10, col}}); };
+    auto out = [&](const char* name, int col) { s.outputs.push_back({name, {"t.dat", 10, col}, {}}); };
     out("H1.Q1", 9);
     out("B1.WZ", 21);
     out("ENERGY", 33);
@@ -539,9 +548,9 @@ TEST_CASE("validate: OUTPUT names must exist in the model") {
     CHECK(run(s).errorCount() == 0);
     out("H1.Q2", 57);    // hinge 1 has one DOF
     out("H1.F1", 69);    // not prescribed
-    s.outputs.push_back({"H2.U1", {"t.dat", 11, 9}});
-    s.outputs.push_back({"H1.E0", {"t.dat", 11, 21}});   // not a SPHERE
-    s.outputs.push_back({"FOO", {"t.dat", 11, 33}});
+    s.outputs.push_back({"H2.U1", {"t.dat", 11, 9}, {}});
+    s.outputs.push_back({"H1.E0", {"t.dat", 11, 21}, {}});   // not a SPHERE
+    s.outputs.push_back({"FOO", {"t.dat", 11, 33}, {}});
     Diagnostics d = run(s);
     CHECK(hasError(d, 10, 57, "OUTPUT field H1.Q2"));
     CHECK(hasError(d, 10, 69, "H1.F1: hinge 1 DOF 1 is not prescribed"));
@@ -556,7 +565,7 @@ TEST_CASE("validate: unused nodes are warned about") {
     Diagnostics d = run(s);
     CHECK(d.errorCount() == 0);
     CHECK(hasWarning(d, 10, 21, "NODE 1 4 field NODE: node 4 of body 1 is not used"));
-    s.outputs.push_back({"N1.4.X", {"t.dat", 12, 9}});
+    s.outputs.push_back({"N1.4.X", {"t.dat", 12, 9}, {}});
     CHECK(run(s).warningCount() == 0);
 }
 
