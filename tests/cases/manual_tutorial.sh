@@ -182,3 +182,17 @@ for ref in "$fs1" "$fa1" "$fs2" "$fa2"; do
     else fail "manual_tutorial_craft_linear_vs_formula_$i" "linear model $got Hz, formula $ref Hz"; fi
 done
 quoted manual_tutorial_craft_fc "$TOP/$TUT" "= 0.633998 Hz / √(1 − 2 · 1.912199²" 0.633998 "$fc1"
+
+# ---- §2.1: the pendulum from treeset's questions --------------------------------------------
+block_after "$TOP/$TUT" 'as `pend.answers`' > pend.answers
+build/treeset --plain mypendulum.dat < pend.answers > treeset.log 2>&1
+grep -v '^\$' data/pendulum.dat > pend.nocomments
+if cmp -s pend.nocomments mypendulum.dat; then pass manual_tutorial_treeset_pendulum
+else fail manual_tutorial_treeset_pendulum "$(diff pend.nocomments mypendulum.dat | head -5 | tr '\n' '|')"; fi
+# the page's excerpt of the questions: the first lines of the session as printed
+awk 'on && /^```/ { exit } on { print } /^--- title ---$/ && !on { on = 1; print }' "$TOP/$TUT" > exp_questions
+head -n "$(wc -l < exp_questions)" treeset.log > act_questions
+same_block manual_tutorial_treeset_questions exp_questions act_questions
+page_block "$TOP/$TUT" "\$ grep -v '^\\\$' data/pendulum.dat | diff - mypendulum.dat && echo same" > exp_same
+(grep -v '^\$' data/pendulum.dat | diff - mypendulum.dat && echo same) > act_same 2>&1
+same_block manual_tutorial_treeset_same exp_same act_same
