@@ -108,6 +108,19 @@ int main(int argc, char** argv) {
     if (prefix.empty()) prefix = defaultPrefix(deckPath);
     const std::string outPath = prefix + ".out", csvPath = prefix + ".csv";
     const std::string linPath = prefix + ".lin", mPath = prefix + ".m";
+    // The folder of the outputs must exist and be writable: say so before a long run.
+    {
+        namespace fs = std::filesystem;
+        const fs::path dir = fs::path(outPath).parent_path().empty() ? fs::path(".") : fs::path(outPath).parent_path();
+        std::error_code ec;
+        std::string why;
+        if (!fs::is_directory(dir, ec)) why = "there is no folder " + dir.string() + " (create it, or choose another PREFIX with -o)";
+        else if (::access(dir.c_str(), W_OK) != 0) why = "the folder " + dir.string() + " is not writable (choose another PREFIX with -o)";
+        if (!why.empty()) {
+            std::cerr << "treetops: error: cannot write " << outPath << ": " << why << "\n";
+            return 2;
+        }
+    }
     std::vector<std::string> targets{outPath, csvPath};
     if (spec.linear) targets.insert(targets.end(), {linPath, mPath});   // written only for a LINEAR card
     for (const std::string& target : targets)

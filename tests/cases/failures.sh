@@ -230,6 +230,14 @@ if [ $rc -eq 2 ] && [ "$(sum "$T/l/Z.lin")" = "$before" ] && grep -q overwrite "
 else
     fail "overwrite" "deck Z.lin with LINEAR: exit $rc: $(tr '\n' ' ' < "$T/l.stderr")"
 fi
+# -o into a folder that does not exist: a usage error before any run, nothing written
+"$TT" data/pendulum.dat -o "$T/no/such/folder/x" > /dev/null 2> "$T/nf.stderr"
+rc=$?
+if [ $rc -eq 2 ] && [ ! -e "$T/no" ] && grep -q "there is no folder" "$T/nf.stderr"; then
+    pass "overwrite" "-o into a missing folder: exit 2, says so"
+else
+    fail "overwrite" "-o into a missing folder: exit $rc: $(tr '\n' ' ' < "$T/nf.stderr")"
+fi
 # through a symbolic link to the folder
 ln -s "$T/o" "$T/lnk"
 "$TT" "$T/o/X.csv" -o "$T/lnk/X" > /dev/null 2>&1
