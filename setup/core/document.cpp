@@ -134,6 +134,17 @@ int Document::copy(int index) {
     return insert(index + 1, items_.at(index));
 }
 
+int Document::copyIntoDeck(int entry) {
+    Diagnostics ignored;
+    DeckPtr d = deck(ignored);
+    if (entry < 0 || entry >= static_cast<int>(d->cards.size())) return -1;
+    const Card& c = d->cards[entry];
+    if (c.isText) return add(makeTextCard(c.name, c.text));
+    std::vector<std::string> f;
+    trimmedFields(c, f);
+    return add(makeCard(c.name, f));
+}
+
 DeckPtr Document::deck(Diagnostics& diags) const {
     DeckPtr d(new Deck);
     std::error_code ec;

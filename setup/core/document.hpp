@@ -52,6 +52,9 @@ public:
     void replace(int index, Item card);
     void erase(int index);
     int copy(int index);     // duplicate placed right after the original
+    // Card `entry` of listing() (an INCLUDEd one too) added to the top file, at
+    // the end of its section; returns its item index (-1: no such card).
+    int copyIntoDeck(int entry);
 
     // The cards added, copied or replaced since beginUnit(): the card (or the
     // cards one group of questions made) whose problems are shown at once.

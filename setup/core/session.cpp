@@ -238,6 +238,13 @@ void Session::list() {
         ui_.say(fmt::format("{:>4}{} {}", ++n, e.readOnly ? " (read-only, " + e.file + ")" : "", e.summary));
 }
 
+// Listing number `arg` is a card of an INCLUDEd file.
+bool Session::isIncluded(const std::string& arg) const {
+    std::optional<int> n = parseInteger(arg);
+    std::vector<CardEntry> l = doc_.listing();
+    return n && *n >= 1 && *n <= static_cast<int>(l.size()) && l[*n - 1].readOnly;
+}
+
 // The item index of listing number `arg`, -1 (and a message) when none.
 int Session::itemOf(const std::string& arg, bool forEdit) {
     std::optional<int> n = parseInteger(arg);
@@ -269,6 +276,15 @@ bool Session::command(const std::string& line) {
         doc_.beginUnit();
         if (!cardInfo(upper(arg))) ui_.error(fmt::format("no card \"{}\"", arg));
         else doc_.add(w.askCard(upper(arg)));
+        w.checkUnit();
+    } else if (cmd == "COPY" && isIncluded(arg)) {
+        // a card of an INCLUDEd file: a copy of it in the deck, to edit there
+        doc_.beginUnit();
+        const int n = *parseInteger(arg);
+        const std::string file = doc_.listing()[n - 1].file;
+        doc_.copyIntoDeck(n - 1);
+        ui_.say(fmt::format("card {} copied from {} into the deck; while the INCLUDE stays, its key is given twice: "
+                            "change the copy's key, or remove the INCLUDE and copy the rest", n, file));
         w.checkUnit();
     } else if (cmd == "EDIT" || cmd == "DELETE" || cmd == "COPY") {
         int i = itemOf(arg, true);

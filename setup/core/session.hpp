@@ -94,6 +94,7 @@ private:
     void runAndWait();
     bool save();
     int itemOf(const std::string& arg, bool forEdit);
+    bool isIncluded(const std::string& arg) const;
 
     Document& doc_;
     Asker& ui_;

@@ -778,7 +778,7 @@ private:
                 std::string help = r.section >= 0
                     ? std::string("section ") + sectionName(static_cast<Section>(r.section)) +
                           ": Enter or w asks the section's guided questions; a adds one card"
-                    : r.readOnly ? "from an included file: read-only (edit that file instead)"
+                    : r.readOnly ? "from an included file: read-only (y copies it into the deck)"
                                  : "card " + std::to_string(r.card) + ": Enter/e edits it field by field (old values as defaults)";
                 const CardInfo* info = r.card ? cardInfo(doc_->listing()[r.card - 1].name) : nullptr;
                 if (info) help = std::string(info->name) + ": " + info->meaning + ". " + help;
@@ -828,7 +828,8 @@ private:
                 if (confirm("Delete card " + std::to_string(r.card) + "?")) return "delete " + std::to_string(r.card);
                 continue;
             case 'y':
-                if (!r.card || r.readOnly) { note = r.card ? "read-only: the card is in an included file" : "choose a card to copy"; continue; }
+                // an included card is copied into the deck, where it can be edited
+                if (!r.card) { note = "choose a card to copy"; continue; }
                 return "copy " + std::to_string(r.card);
             case 27: note = "Esc: nothing to go back to here; F10/q quits"; continue;
             case KEY_F(1): case '?': menuHelp(); continue;

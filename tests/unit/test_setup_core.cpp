@@ -138,6 +138,38 @@ TEST_CASE("cards go to the end of their section; edit keeps the old values as de
     CHECK(doc.cardCount("BODY") == 1);
 }
 
+TEST_CASE("a card of an INCLUDEd file is listed read-only and can be copied into the deck") {
+    const std::string deck = tempDeck("withinc.dat");
+    const std::string inc = (fs::path(deck).parent_path() / "part.dat").string();
+    std::ofstream(inc) << "NODE    1           2           0.0         0.5         0.0\n";
+    std::ofstream(deck) << "TITLE   t\nBODY    1           RIGID       1.0\n+       0.1         0.1         0.1\n"
+                           "INCLUDE part.dat\nTIME                1.0         0.1\n";
+    Document doc(deck);
+    tt::Diagnostics d;
+    REQUIRE(doc.load(d));
+    std::vector<CardEntry> l = doc.listing();
+    REQUIRE(l.size() == 5);   // TITLE, BODY, INCLUDE, the included NODE, TIME
+    CHECK(l[3].readOnly);
+    CHECK(l[3].name == "NODE");
+    // edit refuses it, copy puts it in the deck (at the end of its section)
+    ScriptAsker ui{};
+    Session s(doc, ui);
+    s.command("edit 4");
+    REQUIRE(ui.errors.size() == 1);
+    CHECK(ui.errors[0].find("read-only") != std::string::npos);
+    s.command("copy 4");
+    // (the INCLUDE stands with the body cards, so the copy follows it)
+    CHECK(doc.text() == "TITLE   t\nBODY    1           RIGID       1.0\n+       0.1         0.1         0.1\n"
+                        "INCLUDE part.dat\nNODE    1           2           0.0         0.5         0.0\n"
+                        "TIME                1.0         0.1\n");
+    // the included file is never written; the copy repeats its key until one goes
+    std::ifstream in(inc);
+    std::string line;
+    std::getline(in, line);
+    CHECK(line == "NODE    1           2           0.0         0.5         0.0");
+    CHECK(doc.listing().size() == 6);
+}
+
 TEST_CASE("save is atomic, keeps a .bak, and review lists the whole model's problems") {
     std::string path = tempDeck("save.dat");
     fs::remove(path);
