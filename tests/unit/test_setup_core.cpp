@@ -10,34 +10,16 @@
 #include "core/question.hpp"
 #include "core/session.hpp"
 #include "core/wizard.hpp"
+#include "setup_fixture.hpp"
 
 using namespace tt::setup;
 namespace fs = std::filesystem;
 
 namespace {
 
-// Answers from a script; records every question and every refusal.
-struct ScriptAsker : Asker {
-    std::deque<std::string> answers;
-    std::vector<Question> asked;
-    std::vector<std::string> errors, said;
-    explicit ScriptAsker(std::initializer_list<std::string> a) : answers(a) {}
-    std::string line(const Question& q) override {
-        asked.push_back(q);
-        if (answers.empty()) throw EndOfInput();
-        std::string s = answers.front();
-        answers.pop_front();
-        return s;
-    }
-    void say(const std::string& t) override { said.push_back(t); }
-    void error(const std::string& t) override { errors.push_back(t); }
-};
+using tt::test::ScriptAsker;
 
-std::string tempDeck(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("tt_setup_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return (d / name).string();
-}
+std::string tempDeck(const std::string& name) { return tt::test::scratchDeck("setup", name); }
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include "core/question.hpp"
 #include "core/session.hpp"
 #include "core/wizard.hpp"
+#include "setup_fixture.hpp"
 #include "flex/cards.hpp"
 
 using namespace tt::setup;
@@ -23,28 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Script : Asker {
-    std::deque<std::string> answers;
-    std::vector<Question> asked;
-    std::vector<std::string> errors, said, problems;
-    explicit Script(std::initializer_list<std::string> a) : answers(a) {}
-    std::string line(const Question& q) override {
-        asked.push_back(q);
-        if (answers.empty()) throw EndOfInput();
-        std::string s = answers.front();
-        answers.pop_front();
-        return s;
-    }
-    void say(const std::string& t) override { said.push_back(t); }
-    void error(const std::string& t) override { errors.push_back(t); }
-    void problem(const std::string& t) override { problems.push_back(t); }
-};
+using Script = tt::test::ScriptAsker;
 
-std::string tempDeck(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("tt_setup_ext_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return (d / name).string();
-}
+std::string tempDeck(const std::string& name) { return tt::test::scratchDeck("setup_ext", name); }
 
 // A body on a hinge with one node, a rate gyro and a 2 N jet: what the
 // extension cards refer to.
