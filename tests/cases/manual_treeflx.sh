@@ -112,7 +112,9 @@ quoted manual_treeflx_tip_continuous "$PAGE" "it would be 2/√(m L) = 1.1547" 1
 page_command "$PAGE" "build/treeflx --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 \\" > "$T/cmd_free"
 awk -v m='$ build/treeflx --length 2 --ei 1e4 --gj 5e3 --ea 1e9 --mass-per-length 1.5 \' '/^[ ]*(```|~~~)/ { if (on) exit; fence = !fence; next }
     on { if (/^[ ]+/) next; print; next } fence && $0 == m { on = 1 }' "$PAGE" > "$T/exp_free"
-(cd "$(dirname "$TF")/.." && bash "$T/cmd_free") > "$T/act_all" 2>&1
+# (the page's build/treeflx is the treeflx under test: build-asan/ under make check-asan)
+sed "s|build/treeflx|$TF|" "$T/cmd_free" > "$T/cmd_free_here"
+(cd "$(dirname "$TF")/.." && bash "$T/cmd_free_here") > "$T/act_all" 2>&1
 # the page elides modes 2–4 (rigid like 1 and 5)
 awk '/mode [234] / && /rigid/ { if (!e++) print "…"; next } { print }' "$T/act_all" > "$T/act_free"
 same_block manual_treeflx_free_modes "$T/exp_free" "$T/act_free" 1e-12
