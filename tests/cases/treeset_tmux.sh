@@ -17,36 +17,7 @@ if ! command -v tmux > /dev/null; then
 fi
 T=$(mktemp -d "${TMPDIR:-/tmp}/treeset_tmux.XXXXXX")
 SOCK="treeset-test-$$"
-tm() { tmux -L "$SOCK" -f /dev/null "$@"; }
-trap 'tm kill-server 2>/dev/null; rm -rf "$T"' EXIT
-
-pass() { echo "PASS $1"; }
-fail() { echo "FAIL $1: $2"; }
-check() { if eval "$2"; then pass "$1"; else fail "$1" "$3"; fi; }
-
-screen() { tm capture-pane -p -t tt 2>/dev/null; }
-# Waits (up to $2 seconds, default 10) until the screen shows the text $1.
-wait_for() {
-    local n=$(( ${2:-10} * 20 ))
-    for _ in $(seq "$n"); do
-        screen | grep -qF -- "$1" && return 0
-        sleep 0.05
-    done
-    return 1
-}
-start() {   # start DECK: treeset in a fresh detached tmux session "tt"
-    # The old server must be gone before a new one takes the socket (a new
-    # session started while it is still exiting dies with it): wait, retry.
-    local _
-    for _ in 1 2 3; do
-        tm kill-server 2>/dev/null
-        for _ in $(seq 40); do tm list-sessions > /dev/null 2>&1 || break; sleep 0.05; done
-        TERM=xterm tm new-session -d -s tt -x 100 -y 30 "cd '$T' && '$BIN/treeset' '$1'; echo treeset-exited; sleep 60" 2>/dev/null
-        sleep 0.1
-        tm has-session -t tt 2>/dev/null && return 0
-    done
-    return 1
-}
+. tests/tmux_lib.sh   # tm, pass/fail/check, screen, wait_for, start
 # Types each line of file $1 (from line $2 to $3) followed by Enter.
 # (one tmux command for all of them).
 type_lines() {
