@@ -2,31 +2,125 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace tt {
 
-std::string writeFileAtomic(const std::string& path, const std::string& content) {
-    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-    {
-        std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-        if (!os) return "cannot create " + tmp + ": " + std::strerror(errno);
-        os << content;
-        os.flush();
-        if (!os) {
-            std::remove(tmp.c_str());
-            return "cannot write " + tmp + ": " + std::strerror(errno);
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(tmp.c_str());
-        return "cannot rename " + tmp + " to " + path + ": " + why;
-    }
+namespace {
+
+constexpr size_t kBufferSize = 1 << 16;
+
+std::string folderOf(const std::string& path) {
+    const std::filesystem::path p(path);
+    return p.parent_path().empty() ? std::string(".") : p.parent_path().string();
+}
+
+// The mode a new file gets from open(…, 0666): the umask applies.
+mode_t newFileMode() {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    return 0666 & ~mask;
+}
+
+// The permission bits to give the replacement of `path`.
+mode_t targetMode(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return st.st_mode & 07777;
+    return newFileMode();
+}
+
+void syncFolder(const std::string& folder) {
+    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::fsync(fd);   // best effort: some file systems refuse fsync on a folder
+    ::close(fd);
+}
+
+}  // namespace
+
+AtomicFile::~AtomicFile() { discard(); }
+
+std::string AtomicFile::open(const std::string& path) {
+    discard();
+    path_ = path;
+    error_.clear();
+    buf_.clear();
+    const std::filesystem::path target(path);
+    std::string tmpl = folderOf(path) + "/." + target.filename().string() + ".tmp.XXXXXX";
+    const int fd = ::mkostemp(tmpl.data(), O_CLOEXEC);
+    if (fd < 0)
+        return error_ = "cannot create a temporary file for " + path + " in the folder " + folderOf(path) + ": " +
+                        std::strerror(errno);
+    fd_ = fd;
+    tmp_ = tmpl;
+    buf_.reserve(kBufferSize);
     return "";
+}
+
+std::string AtomicFile::writeAll(std::string_view text) {
+    size_t done = 0;
+    while (error_.empty() && done < text.size()) {
+        const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) error_ = "cannot write " + path_ + ": " + std::strerror(n < 0 ? errno : ENOSPC);
+        else done += static_cast<size_t>(n);
+    }
+    return error_;
+}
+
+std::string AtomicFile::flush() {
+    writeAll(buf_);
+    buf_.clear();
+    return error_;
+}
+
+std::string AtomicFile::write(std::string_view text) {
+    if (fd_ < 0) return error_.empty() ? error_ = "cannot write " + path_ + ": not open" : error_;
+    if (!error_.empty()) return error_;
+    if (buf_.size() + text.size() > kBufferSize && !flush().empty()) return error_;
+    if (text.size() >= kBufferSize) return writeAll(text);   // large texts go straight through
+    buf_.append(text);
+    return error_;
+}
+
+std::string AtomicFile::commit(bool durable) {
+    if (fd_ < 0) return error_.empty() ? "cannot write " + path_ + ": not open" : error_;
+    flush();
+    if (error_.empty() && ::fchmod(fd_, targetMode(path_)) != 0)
+        error_ = "cannot set the permissions of " + path_ + ": " + std::strerror(errno);
+    if (error_.empty() && ::fsync(fd_) != 0) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
+    if (::close(fd_) != 0 && error_.empty()) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
+    fd_ = -1;
+    if (error_.empty() && std::rename(tmp_.c_str(), path_.c_str()) != 0)
+        error_ = "cannot rename " + tmp_ + " to " + path_ + ": " + std::strerror(errno);
+    if (!error_.empty()) {
+        ::unlink(tmp_.c_str());
+        tmp_.clear();
+        return error_;
+    }
+    tmp_.clear();
+    if (durable) syncFolder(folderOf(path_));
+    return "";
+}
+
+void AtomicFile::discard() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    if (!tmp_.empty()) ::unlink(tmp_.c_str());
+    tmp_.clear();
+    buf_.clear();
+}
+
+std::string writeFileAtomic(const std::string& path, const std::string& content, const AtomicOptions& options) {
+    AtomicFile f;
+    if (std::string err = f.open(path); !err.empty()) return err;
+    if (std::string err = f.write(content); !err.empty()) return err;
+    return f.commit(options.syncFolder);
 }
 
 std::string canonicalTarget(const std::string& path) {

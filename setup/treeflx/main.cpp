@@ -19,6 +19,7 @@
 #include "deck/format.hpp"
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
+#include "util/files.hpp"
 
 namespace {
 
@@ -299,18 +300,7 @@ Job buildJob(const Options& o) {
 
 // Temporary file in the target's folder, then rename: never a half-written OUT.
 void writeAtomically(const std::string& path, const std::string& text) {
-    const std::filesystem::path target(path);
-    std::string tmpl = (target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path()) /
-                       ("." + target.filename().string() + ".XXXXXX");
-    const int fd = mkstemp(tmpl.data());
-    if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot create a temporary file", path));
-    const ssize_t n = ::write(fd, text.data(), text.size());
-    const bool ok = n == static_cast<ssize_t>(text.size()) && ::fsync(fd) == 0;
-    ::close(fd);
-    if (!ok || std::rename(tmpl.c_str(), path.c_str()) != 0) {
-        std::remove(tmpl.c_str());
-        throw std::runtime_error(fmt::format("{}: cannot write the output file", path));
-    }
+    if (const std::string err = tt::writeFileAtomic(path, text); !err.empty()) throw std::runtime_error(err);
 }
 
 void checkOutputPath(const Options& o) {

@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include "plot.hpp"
+#include "util/files.hpp"
 
 extern char** environ;
 
@@ -25,18 +26,19 @@ namespace tp {
 
 namespace {
 
-// A gnuplot double-quoted string.
+// A gnuplot string expression that gnuplot takes literally: single-quoted
+// parts (no backquote command substitution, no @ macros, no escapes; a quote
+// is doubled) joined by "\n" where the text has line breaks. Other control
+// characters become spaces: a line break inside a quote would end the command.
 std::string quoted(const std::string& s) {
-    std::string q = "\"";
+    std::string q = "'";
     for (char c : s) {
-        if (c == '\\' || c == '"') q += '\\';
-        if (c == '\n') {
-            q += "\\n";
-            continue;
-        }
-        q += c;
+        if (c == '\n') q += "'.\"\\n\".'";
+        else if (c == '\'') q += "''";
+        else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) q += ' ';
+        else q += c;
     }
-    return q + '"';
+    return q + "'";
 }
 
 bool endsWith(const std::string& s, const std::string& tail) {
@@ -120,7 +122,7 @@ std::string scriptText(const Plot& plot, const std::string& data, const std::str
         s += "plot ";
         for (size_t k = 0; k < p.columns.size(); ++k, ++col)
             s += fmt::format("{}{} using 1:{} with {} title {}", k ? ", \\\n     " : "",
-                             k ? std::string("\"\"") : quoted(data), col, style, quoted(t.names[p.columns[k]]));
+                             k ? std::string("''") : quoted(data), col, style, quoted(t.names[p.columns[k]]));
         s += "\n";
     }
     return s + "unset multiplot\nset output\n";
@@ -166,7 +168,7 @@ struct TempDir {
     }
     ~TempDir() {
         if (path.empty()) return;
-        for (const char* f : {"/data.txt", "/plot.gp", "/gnuplot.log"}) std::remove((path + f).c_str());
+        for (const char* f : {"/data.txt", "/plot.gp", "/gnuplot.log", "/picture"}) std::remove((path + f).c_str());
         ::rmdir(path.c_str());
     }
 };
@@ -202,12 +204,13 @@ std::string findGnuplot() {
 std::string drawGnuplot(const Plot& plot, const std::string& gnuplot, const std::string& out) {
     TempDir dir;
     if (dir.path.empty()) return fmt::format("cannot make a temporary folder: {}", std::strerror(errno));
-    const std::string target = fmt::format("{}.tmp.{}", out, ::getpid());
-    std::string err = render(plot, gnuplot, out, dir, target);
-    if (err.empty() && std::rename(target.c_str(), out.c_str()) != 0)
-        err = fmt::format("cannot write {}: {}", out, std::strerror(errno));
-    if (!err.empty()) std::remove(target.c_str());
-    return err;
+    // gnuplot draws into the private folder; the picture then reaches `out`
+    // through tt::writeFileAtomic (never by opening a name in the output folder)
+    const std::string picture = dir.path + "/picture";
+    if (std::string err = render(plot, gnuplot, out, dir, picture); !err.empty()) return err;
+    std::string bytes;
+    if (!tt::readFile(picture, bytes)) return fmt::format("cannot read the picture gnuplot drew in {}", dir.path);
+    return tt::writeFileAtomic(out, bytes);
 }
 
 }  // namespace tp

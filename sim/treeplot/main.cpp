@@ -7,9 +7,11 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 #include "plot.hpp"
+#include "util/files.hpp"
 
 namespace {
 
@@ -117,10 +119,10 @@ int drawText(const tp::Plot& p, const std::string& out) {
         tp::drawAscii(p, std::cout);
         return 0;
     }
-    std::ofstream f(out);
-    tp::drawAscii(p, f);
-    if (!f.flush()) {
-        std::cerr << "treeplot: error: cannot write " << out << "\n";
+    std::ostringstream text;
+    tp::drawAscii(p, text);
+    if (const std::string err = tt::writeFileAtomic(out, text.str()); !err.empty()) {
+        std::cerr << "treeplot: error: " << err << "\n";
         return 1;
     }
     return 0;

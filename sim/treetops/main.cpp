@@ -6,7 +6,11 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <cerrno>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 #include "deck/deck.hpp"
 #include "deck/document.hpp"
 #include "dyn/model.hpp"
@@ -15,6 +19,8 @@
 #include "sim/report.hpp"
 #include "sim/simulate.hpp"
 #include "util/files.hpp"
+
+extern char** environ;
 
 namespace {
 
@@ -53,6 +59,21 @@ struct Progress {
         if (permille >= 1000) std::fprintf(stderr, "\n");
     }
 };
+
+// Runs a program with an argument vector (never through a shell, so no name
+// is ever interpreted); its exit status, or -1 when it could not run.
+int runProgram(const std::vector<std::string>& args) {
+    std::vector<std::string> copy = args;
+    std::vector<char*> argv;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 
 }  // namespace
 
@@ -170,8 +191,8 @@ int main(int argc, char** argv) {
         std::error_code ec;
         const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
         const std::string treeplot = ec ? std::string("treeplot") : (self.parent_path() / "treeplot").string();
-        const std::string cmd = "'" + treeplot + "' '" + csvPath + "' ALL -o '" + prefix + ".png'";
-        if (std::system(cmd.c_str()) != 0) std::cerr << "treetops: warning: the plot failed: " << cmd << "\n";
+        const std::vector<std::string> args{treeplot, csvPath, "ALL", "-o", prefix + ".png"};
+        if (runProgram(args) != 0) std::cerr << "treetops: warning: the plot failed: " << treeplot << " " << csvPath << " ALL -o " << prefix << ".png\n";
         else std::cerr << "treetops: plotted " << prefix << ".png\n";
     }
     std::cerr << "treetops: wrote " << outPath << " and " << csvPath
