@@ -76,6 +76,12 @@ struct ControllerWork {
     std::string error;                  // set when evaluate/sample return false
 };
 
+// How Controller::build treats USER libraries: Run loads them (dlopen, the
+// entry, init), InspectOnly only checks the file and its symbol
+// (inspectUserLibrary), runs nothing of it and gives a Controller that
+// cannot be evaluated (treetops --check).
+enum class UserLoading { Run, InspectOnly };
+
 class Controller {
 public:
     // Builds from the deck's controller cards. sensorIds and actuatorIds are
@@ -85,7 +91,7 @@ public:
     // `algebraic loop: C3 -> A1 -> S2 -> C3`) go to diags; nullopt then.
     static std::optional<Controller> build(const ModelSpec& spec, std::vector<int> sensorIds,
                                            std::vector<int> actuatorIds, const PlantFeedthrough& plant,
-                                           Diagnostics& diags);
+                                           Diagnostics& diags, UserLoading loading = UserLoading::Run);
     Controller(Controller&&) noexcept;
     Controller& operator=(Controller&&) noexcept;
     ~Controller();

@@ -42,6 +42,7 @@ struct Builder {
     Diagnostics& diags;
     Impl& m;
     const PlantFeedthrough& plant;
+    UserLoading loading = UserLoading::Run;
     bool ok = true;
 
     Builder(const ModelSpec& s, Diagnostics& d, Impl& impl, const PlantFeedthrough& p)
@@ -187,6 +188,12 @@ void Builder::loadUsers() {
         u.path = lib.path;
         u.symbol = lib.symbol;
         std::string why;
+        if (loading == UserLoading::InspectOnly) {
+            // --check runs no deck code: the file and symbol are checked, not loaded
+            why = inspectUserLibrary(lib.path, lib.symbol);
+            if (!why.empty()) error(lib.src.card, fmt::format("USERLIB {}: {}", c.id, why));
+            continue;
+        }
         u.lib = UserLib::load(lib.path, lib.symbol, why);
         if (!u.lib) {
             error(lib.src.card, fmt::format("USERLIB {}: {}", c.id, why));
@@ -218,7 +225,7 @@ void Builder::loadUsers() {
         b.param = u.params.data();
         b.msg[0] = '\0';
         if (t.init && t.init(&b) != 0) {
-            error(c.src.card, fmt::format("USER {}: init of \"{}\" failed: {}", c.id, lib.symbol, b.msg));
+            error(c.src.card, fmt::format("USER {}: init of \"{}\" failed: {}", c.id, lib.symbol, userMessage(b)));
             continue;
         }
         u.initialized = true;
@@ -636,7 +643,7 @@ Controller::~Controller() = default;
 
 std::optional<Controller> Controller::build(const ModelSpec& spec, std::vector<int> sensorIds,
                                             std::vector<int> actuatorIds, const PlantFeedthrough& plant,
-                                            Diagnostics& diags) {
+                                            Diagnostics& diags, UserLoading loading) {
     Controller c;
     Impl& m = *c.p_;
     std::sort(sensorIds.begin(), sensorIds.end());
@@ -648,6 +655,7 @@ std::optional<Controller> Controller::build(const ModelSpec& spec, std::vector<i
     if (spec.time) m.t0 = spec.time->t0;
 
     Builder b(spec, diags, m, plant);
+    b.loading = loading;
     b.collectBlocks();
     b.collectUsers();
     if (!b.ok) return std::nullopt;

@@ -84,8 +84,9 @@ bool callUser(const Impl& m, int ui, UserCall call, double t, const ControllerSt
     const int rc = call == UserCall::Output ? tab.output(&b) : call == UserCall::Derivative ? tab.derivative(&b) : tab.update(&b);
     if (rc == 0) return true;
     static constexpr const char* names[] = {"output", "derivative", "update"};
+    const std::string_view msg = userMessage(b);   // the block may leave msg unterminated
     w.error = fmt::format("USER {} {} at t={}: {}", u.card.id, names[static_cast<int>(call)], t,
-                          b.msg[0] ? b.msg : "failed");
+                          msg.empty() ? std::string_view("failed") : msg);
     return false;
 }
 

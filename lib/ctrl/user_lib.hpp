@@ -3,10 +3,19 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <string_view>
 #include "ctrl/treetops_user.h"
 #include "model/spec.hpp"
 
 namespace tt {
+
+// Checks, without loading or running anything of it, that `path` is a
+// regular, readable ELF shared object of this machine's class, byte order and
+// architecture whose dynamic symbol table defines `symbol` as an exported
+// function. "" or the sentence (cannot load library "…": <why> / symbol "…"
+// not found in "…": … / symbol "…" in "…" is not a function: …). Used by
+// treetops --check, and by load() before dlopen.
+std::string inspectUserLibrary(const std::string& path, const std::string& symbol);
 
 class UserLib {
 public:
@@ -27,6 +36,11 @@ private:
     void* handle_ = nullptr;
     const tt_user_table* table_ = nullptr;
 };
+
+// The text a block wrote into msg[]: at most TT_USER_MSG_LEN characters, up
+// to its terminator if it wrote one (a block that fills the buffer without
+// one is cut there, never read past it); "" for an empty message.
+std::string_view userMessage(const tt_user_block& b);
 
 // "" when the table's NIN/NOUT/NSTATE accept the USER card, else the message
 // (`USER 3: library "x.so" symbol "s" has NIN 2, the card says 3`).

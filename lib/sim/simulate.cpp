@@ -67,8 +67,9 @@ std::string solveFailure(const Model& m, const Workspace& ws, double t) {
 
 }  // namespace
 
-void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags) {
-    (void)Controller::build(spec, sensorIds(spec), actuatorIds(spec), plantFeedthrough(m, buildDevices(spec, m)), diags);
+void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags, UserLoading loading) {
+    (void)Controller::build(spec, sensorIds(spec), actuatorIds(spec), plantFeedthrough(m, buildDevices(spec, m)), diags,
+                            loading);
 }
 
 Plant::Plant(const ModelSpec& spec, const Model& m) : model_(m), ws_(m), dev_(buildDevices(spec, m)) {

@@ -25,8 +25,10 @@ struct StateLayout {
 };
 
 // Builds the controller of a validated deck once to report its errors
-// (algebraic loops, USER libraries) with their locations.
-void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags);
+// (algebraic loops, USER libraries) with their locations. With
+// UserLoading::InspectOnly no USER library code runs (treetops --check).
+void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags,
+                     UserLoading loading = UserLoading::Run);
 
 struct RunSettings {
     IntegMethod method = IntegMethod::RK8PD;

@@ -115,7 +115,9 @@ int main(int argc, char** argv) {
     tt::validateBuilt(spec, diags);
     tt::Model model;
     if (!diags.hasErrors()) model = tt::buildModel(spec, diags);
-    if (!diags.hasErrors()) tt::checkController(spec, model, diags);
+    // --check runs nothing of the deck's USER libraries: it inspects them
+    if (!diags.hasErrors())
+        tt::checkController(spec, model, diags, check ? tt::UserLoading::InspectOnly : tt::UserLoading::Run);
     diags.print(std::cerr);
     if (diags.hasErrors()) return 2;
     std::string warnings;   // repeated in the listing
