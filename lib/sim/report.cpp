@@ -1,22 +1,33 @@
 #include "sim/report.hpp"
 #include <fmt/format.h>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include "deck/format.hpp"
 #include "model/validate.hpp"
 
 namespace tt {
 
-std::string csvText(const History& h) {
+std::string csvHeader(const std::vector<std::string>& names) {
     std::string s = "TIME";
-    for (const std::string& n : h.names) s += "," + n;
-    s += '\n';
-    for (size_t r = 0; r < h.times.size(); ++r) {
-        s += formatReal(h.times[r]);
-        for (double v : h.rows[r]) s += "," + formatReal(v);
-        s += '\n';
-    }
-    if (!h.complete) s += fmt::format("# incomplete: t={}: {}\n", formatReal(h.failTime), h.failCause);
-    return s;
+    for (const std::string& n : names) s += "," + n;
+    return s + '\n';
+}
+
+std::string csvRow(double t, const std::vector<double>& row) {
+    std::string s = formatReal(t);
+    for (double v : row) s += "," + formatReal(v);
+    return s + '\n';
+}
+
+std::string csvIncomplete(const History& h) {
+    return h.complete ? std::string() : fmt::format("# incomplete: t={}: {}\n", formatReal(h.failTime), h.failCause);
+}
+
+std::string csvText(const History& h) {
+    std::string s = csvHeader(h.names);
+    for (size_t r = 0; r < h.times.size(); ++r) s += csvRow(h.times[r], h.rows[r]);
+    return s + csvIncomplete(h);
 }
 
 namespace {
@@ -150,28 +161,34 @@ std::string modelDataText(const Model& m) {
 
 namespace {
 
-std::string tables(const History& h) {
-    std::string s = rule('=') + "TIME HISTORIES\n" + rule('=');
-    const size_t perTable = 5;
-    for (size_t c0 = 0; c0 < h.names.size(); c0 += perTable) {
-        const size_t c1 = std::min(h.names.size(), c0 + perTable);
-        s += fmt::format("{:>14}", "TIME");
-        for (size_t c = c0; c < c1; ++c) s += fmt::format("{:>14}", h.names[c]);
-        s += "\n";
-        for (size_t r = 0; r < h.times.size(); ++r) {
-            s += fmt::format("{:>14.6e}", h.times[r]);
-            for (size_t c = c0; c < c1; ++c) s += fmt::format("{:>14.6e}", h.rows[r][c]);
-            s += "\n";
-        }
-        s += "\n";
+constexpr size_t kColumnsPerTable = 5;
+
+// The TIME HISTORIES tables, five columns each, of the rows `visit` hands
+// over (it is called once per table); false when visit fails.
+bool tables(const History& h, const RowVisitor& visit, const TextSink& out) {
+    out(rule('=') + "TIME HISTORIES\n" + rule('='));
+    std::string line;
+    for (size_t c0 = 0; c0 < h.names.size(); c0 += kColumnsPerTable) {
+        const size_t c1 = std::min(h.names.size(), c0 + kColumnsPerTable);
+        line = fmt::format("{:>14}", "TIME");
+        for (size_t c = c0; c < c1; ++c) line += fmt::format("{:>14}", h.names[c]);
+        out(line + "\n");
+        const bool ok = visit([&](double t, const std::vector<double>& row) {
+            line = fmt::format("{:>14.6e}", t);
+            for (size_t c = c0; c < c1 && c < row.size(); ++c) line += fmt::format("{:>14.6e}", row[c]);
+            line += '\n';
+            out(line);
+        });
+        if (!ok) return false;
+        out("\n");
     }
-    if (!h.complete) s += fmt::format("*** SIMULATION INCOMPLETE: stopped at t = {}: {}\n", formatReal(h.failTime), h.failCause);
-    return s;
+    if (!h.complete) out(fmt::format("*** SIMULATION INCOMPLETE: stopped at t = {}: {}\n", formatReal(h.failTime), h.failCause));
+    return true;
 }
 
 }  // namespace
 
-std::string listingText(const Deck& deck, const ModelSpec& spec, const Model& m, const History& h,
+std::string listingHead(const Deck& deck, const ModelSpec& spec, const Model& m, const std::string& controllerListing,
                         const std::string& extra, const std::string& warnings) {
     std::string s = rule('=') + fmt::format("TREETOPS  {}\n", spec.title) + rule('=');
     s += deckEcho(deck);
@@ -180,11 +197,47 @@ std::string listingText(const Deck& deck, const ModelSpec& spec, const Model& m,
     printSummary(spec, summary);
     s += rule('=') + "MODEL SUMMARY\n" + rule('=') + summary.str();
     s += modelDataText(m);
-    if (!h.controllerListing.empty())
-        s += rule('=') + "CONTROLLER (linear blocks reduced to quadruples, Eqs. 31-32)\n" + rule('=') + h.controllerListing + "\n";
-    s += extra;
-    s += tables(h);
+    if (!controllerListing.empty())
+        s += rule('=') + "CONTROLLER (linear blocks reduced to quadruples, Eqs. 31-32)\n" + rule('=') + controllerListing + "\n";
+    return s + extra;
+}
+
+std::string listingText(const Deck& deck, const ModelSpec& spec, const Model& m, const History& h,
+                        const std::string& extra, const std::string& warnings) {
+    std::string s = listingHead(deck, spec, m, h.controllerListing, extra, warnings);
+    tables(h, historyRows(h), [&](std::string_view text) { s += text; });
     return s;
 }
+
+RowVisitor historyRows(const History& h) {
+    return [&h](const std::function<void(double, const std::vector<double>&)>& each) {
+        for (size_t r = 0; r < h.times.size(); ++r) each(h.times[r], h.rows[r]);
+        return true;
+    };
+}
+
+RowVisitor csvRows(const std::string& csvPath, size_t ncolumns) {
+    return [csvPath, ncolumns](const std::function<void(double, const std::vector<double>&)>& each) {
+        std::ifstream in(csvPath, std::ios::binary);
+        if (!in) return false;
+        std::string line;
+        std::vector<double> row(ncolumns);
+        std::getline(in, line);   // the header
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#') continue;
+            const char* p = line.c_str();
+            char* end = nullptr;
+            const double t = std::strtod(p, &end);
+            for (size_t c = 0; c < ncolumns; ++c) {
+                p = *end == ',' ? end + 1 : end;
+                row[c] = std::strtod(p, &end);
+            }
+            each(t, row);
+        }
+        return !in.bad();
+    };
+}
+
+bool writeTables(const History& h, const RowVisitor& rows, const TextSink& out) { return tables(h, rows, out); }
 
 }  // namespace tt

@@ -1,7 +1,10 @@
 // Writers of the simulation outputs (spec §8): the .csv time history and the
 // .out listing (deck echo, derived model data, DOF map, time-history tables).
 #pragma once
+#include <functional>
 #include <string>
+#include <string_view>
+#include <vector>
 #include "deck/document.hpp"
 #include "dyn/model.hpp"
 #include "model/spec.hpp"
@@ -12,6 +15,11 @@ namespace tt {
 // Header `TIME,` + names; one row per print time in shortest round-trip form;
 // a failed run ends with `# incomplete: t=<t>: <cause>`.
 std::string csvText(const History& h);
+// Its parts, for writers that stream rows as they are computed: the header
+// line, one row, and the `# incomplete` line ("" for a complete run).
+std::string csvHeader(const std::vector<std::string>& names);
+std::string csvRow(double t, const std::vector<double>& row);
+std::string csvIncomplete(const History& h);
 
 // The modal integrals of a FLEX body, undeformed (η = 0), as sums over its
 // lumped nodes n (mass m_n, position r_n, inertia J_n about the node, shapes
@@ -44,5 +52,18 @@ std::string modelDataText(const Model& m);
 // get a section after the deck echo.
 std::string listingText(const Deck& deck, const ModelSpec& spec, const Model& m, const History& h,
                         const std::string& extra = "", const std::string& warnings = "");
+
+// The listing in parts, for a writer that does not hold the rows in memory
+// (treetops): the head (everything before the TIME HISTORIES), then the
+// tables, whose rows a RowVisitor hands over once per table of five columns.
+std::string listingHead(const Deck& deck, const ModelSpec& spec, const Model& m, const std::string& controllerListing,
+                        const std::string& extra = "", const std::string& warnings = "");
+using RowVisitor = std::function<bool(const std::function<void(double, const std::vector<double>&)>&)>;
+using TextSink = std::function<void(std::string_view)>;
+RowVisitor historyRows(const History& h);                         // the rows held in h
+RowVisitor csvRows(const std::string& csvPath, size_t ncolumns);   // re-read from a .csv as csvText writes it
+// The TIME HISTORIES section (h gives the names and completion); false when
+// the rows cannot be read.
+bool writeTables(const History& h, const RowVisitor& rows, const TextSink& out);
 
 }  // namespace tt

@@ -523,7 +523,7 @@ std::vector<double> breakTimes(const Model& m, double t0, double tf) {
 }  // namespace
 
 History simulate(const ModelSpec& spec, const Model& m, const std::function<void(double)>& progress,
-                 const StateHook& hook) {
+                 const StateHook& hook, const Recorder& recorder) {
     gsl_set_error_handler_off();
     const RunSettings rs = runSettings(spec);
     Plant plant(spec, m);
@@ -554,14 +554,32 @@ History simulate(const ModelSpec& spec, const Model& m, const std::function<void
         hist.failTime = t;
         hist.failCause = cause;
     };
+    // a row to the recorder (streamed) and, unless it says not, to hist
     auto record = [&](double tr) {
         plant.side = FuncGen::Side::Right;
         if (!plant.evaluate(tr, y.data())) return false;
         outputs.values(plant, y.data(), row);
-        hist.times.push_back(tr);
-        hist.rows.push_back(row);
+        if (recorder.row)
+            if (std::string err = recorder.row(tr, row); !err.empty()) {
+                plant.failure = err;
+                return false;
+            }
+        if (recorder.keepRows) {
+            hist.times.push_back(tr);
+            hist.rows.push_back(row);
+        }
         return true;
     };
+    auto stopRequested = [&]() { return recorder.stop && *recorder.stop != 0; };
+    auto stopNow = [&]() {
+        fail("interrupted by " + (recorder.stopCause ? recorder.stopCause() : std::string("a signal")));
+        return hist;
+    };
+    if (recorder.begin)
+        if (std::string err = recorder.begin(hist.names); !err.empty()) {
+            fail(err);
+            return hist;
+        }
     // the sampled blocks run first at T0
     if (!plant.evaluate(t, y.data()) || !plant.sample(t, y.data())) {
         fail(plant.failure);
@@ -640,11 +658,13 @@ History simulate(const ModelSpec& spec, const Model& m, const std::function<void
             }
             // between print times too, so that a long print interval still shows progress
             if (progress) progress((t - rs.t0) / (rs.tf - rs.t0));
+            if (stopRequested()) return stopNow();
         }
         if (!record(tPrint)) {
             fail(plant.failure);
             return hist;
         }
+        if (stopRequested()) return stopNow();
         if (progress) progress((tPrint - rs.t0) / (rs.tf - rs.t0));
     }
     return hist;

@@ -1,6 +1,7 @@
 // The simulation driver: state vector layout, the right-hand side handed to
 // GSL odeiv2, print/breakpoint event times, and failure reporting (spec §7–8).
 #pragma once
+#include <csignal>
 #include <functional>
 #include <memory>
 #include <string>
@@ -133,10 +134,25 @@ struct StateHook {
     std::function<void(Plant&, double, const std::vector<double>&)> call;
 };
 
+// Where the rows go while the run goes on, and when to stop early.
+struct Recorder {
+    // Called once with the output names before the first row, then with every
+    // row as it is computed; a non-empty return (a write error) stops the run
+    // with that text as its cause.
+    std::function<std::string(const std::vector<std::string>&)> begin;
+    std::function<std::string(double, const std::vector<double>&)> row;
+    // false: rows go only to `row` and History holds none (bounded memory).
+    bool keepRows = true;
+    // Set asynchronously (a signal handler): the run stops after the current
+    // step, incomplete, its cause `interrupted by <stopCause()>`.
+    const volatile std::sig_atomic_t* stop = nullptr;
+    std::function<std::string()> stopCause;
+};
+
 // Integrates from T0 to TF, recording a row at every print time. Progress is
 // reported through `progress` (fraction done) when given: after every
 // integration step and at every print time.
 History simulate(const ModelSpec& spec, const Model& m, const std::function<void(double)>& progress = {},
-                 const StateHook& hook = {});
+                 const StateHook& hook = {}, const Recorder& recorder = {});
 
 }  // namespace tt

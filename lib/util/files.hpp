@@ -27,12 +27,14 @@ public:
     std::string commit(bool durable = true);
     // Removes the temporary (nothing of this file reaches the target).
     void discard();
+    // Writes the buffer out (the temporary then holds all written so far).
+    std::string flush();
+    const std::string& error() const { return error_; }
     bool isOpen() const { return fd_ >= 0; }
     const std::string& target() const { return path_; }
     const std::string& temporary() const { return tmp_; }
 
 private:
-    std::string flush();
     std::string writeAll(std::string_view text);
     int fd_ = -1;
     std::string path_, tmp_, buf_, error_;

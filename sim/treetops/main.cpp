@@ -1,6 +1,11 @@
 // treetops: reads a deck, checks it, simulates it and writes the outputs of
-// ../shared/spec/deck.md §8. Exit 0 success, 1 simulation failure, 2 deck/usage error.
+// ../shared/spec/deck.md §8. Exit 0 success, 1 simulation or write failure, 2 deck/usage
+// error, 128 + N when stopped by signal N (SIGINT 130, SIGTERM 143, SIGHUP 129).
 #include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <fstream>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,6 +33,8 @@ const char* kUsage =
     "usage: treetops DECK [-o PREFIX]   simulate DECK, write PREFIX.out/.csv (.lin/.m with LINEAR)\n"
     "       treetops --check DECK       validate DECK and print a model summary\n"
     "       treetops --plot DECK [-o P]  simulate, then plot every output into P.png (treeplot)\n"
+    "       --progress: progress lines on stderr every second even when it is not a terminal;\n"
+    "       --quiet: no progress at all\n"
     "       treetops --help | --version\n"
     "PREFIX defaults to the deck's path without its extension.\n";
 
@@ -43,22 +50,93 @@ std::string defaultPrefix(const std::string& deck) {
     return deck;
 }
 
-// A text progress bar on stderr, only when it is a terminal: redrawn at every
-// 0.1 % of the run ("\r[#####     ]  12.5%"; treeset's F3 reads it, setup/core/runner).
+// Progress on stderr. On a terminal a bar redrawn at every 0.1 % of the run
+// ("\r[#####     ]  12.5%"; treeset's F3 reads it, setup/core/runner); on
+// anything else a line now and then ("treetops: 12.5% done, t = 1.25 s"):
+// every 10 s by default, every second with --progress; nothing with --quiet.
+enum class ProgressMode { Auto, Lines, Quiet };
+
 struct Progress {
-    bool on = ::isatty(2);
+    using Clock = std::chrono::steady_clock;
+    ProgressMode mode = ProgressMode::Auto;
+    bool terminal = ::isatty(2);
+    double t0 = 0, tf = 0;
     int last = -1;
+    Clock::time_point lastLine = Clock::now();
     void operator()(double f) {
-        if (!on) return;
+        if (mode == ProgressMode::Quiet) return;
         const int permille = std::clamp(static_cast<int>(f * 1000), 0, 1000);
         if (permille == last) return;
         last = permille;
+        if (terminal) return bar(permille);
+        const auto every = std::chrono::seconds(mode == ProgressMode::Lines ? 1 : 10);
+        const bool done = permille >= 1000 && mode == ProgressMode::Lines;
+        if (!done && Clock::now() - lastLine < every) return;
+        lastLine = Clock::now();
+        std::fprintf(stderr, "treetops: %d.%d%% done, t = %g s of %g\n", permille / 10, permille % 10,
+                     t0 + f * (tf - t0), tf);
+    }
+    void bar(int permille) const {
         const int w = 40, filled = permille * w / 1000;
         std::fprintf(stderr, "\r[%s%s] %3d.%d%%", std::string(filled, '#').c_str(),
                      std::string(w - filled, ' ').c_str(), permille / 10, permille % 10);
         if (permille >= 1000) std::fprintf(stderr, "\n");
     }
 };
+
+// SIGINT/SIGTERM/SIGHUP end the run after the current step (the outputs are
+// written, marked incomplete); the exit status is then 128 + the signal.
+volatile std::sig_atomic_t stopSignal = 0;
+extern "C" void onStopSignal(int sig) { stopSignal = sig; }
+
+void installSignalHandlers() {
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART;
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        // a signal ignored on entry stays ignored (nohup, a background job's SIGINT)
+        struct sigaction old {};
+        if (::sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        ::sigaction(sig, &sa, nullptr);
+    }
+    // a file-size limit (ulimit -f) then shows as a write error naming the file
+    std::signal(SIGXFSZ, SIG_IGN);
+}
+
+std::string signalName(int sig) {
+    switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    }
+    return "signal " + std::to_string(sig);
+}
+
+std::string utcNow() {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm {};
+    ::gmtime_r(&now, &tm);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return text;
+}
+
+// An earlier run's linear model, recognised by its first line.
+bool isTreetopsLinearModel(const std::string& path) {
+    std::ifstream in(path);
+    std::string first;
+    if (!std::getline(in, first)) return false;
+    return first.rfind("TREETOPS linear model", 0) == 0 || first.rfind("% TREETOPS linear model", 0) == 0;
+}
+
+// An earlier run's .lin/.m that this run does not replace would pass for its
+// own: remove them (only files Treetops wrote).
+void removeStale(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths)
+        if (isTreetopsLinearModel(p) && std::remove(p.c_str()) == 0)
+            std::cerr << "treetops: removed " << p << " of an earlier run (this run writes none)\n";
+}
 
 // Runs a program with an argument vector (never through a shell, so no name
 // is ever interpreted); its exit status, or -1 when it could not run.
@@ -80,6 +158,7 @@ int runProgram(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
     std::string deckPath, prefix;
     bool check = false, plot = false;
+    ProgressMode progressMode = ProgressMode::Auto;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -96,6 +175,10 @@ int main(int argc, char** argv) {
         }
         if (a == "--plot") {
             plot = true;
+            continue;
+        }
+        if (a == "--progress" || a == "--quiet") {
+            progressMode = a == "--quiet" ? ProgressMode::Quiet : ProgressMode::Lines;
             continue;
         }
         if (a == "-o") {
@@ -155,6 +238,10 @@ int main(int argc, char** argv) {
             }
 
     Progress progress;
+    progress.mode = progressMode;
+    const tt::RunSettings settings = tt::runSettings(spec);
+    progress.t0 = settings.t0;
+    progress.tf = settings.tf;
     // LINEAR: linearize when the integration reaches TLIN (spec §7)
     tt::LinearModel lin;
     bool linDone = false;
@@ -166,23 +253,63 @@ int main(int argc, char** argv) {
             linDone = true;
         };
     }
-    const tt::History hist = tt::simulate(spec, model, [&](double f) { progress(f); }, hook);
-    if (spec.linear && !linDone) {
-        lin.tlin = spec.linear->tlin;
-        lin.failure = "the simulation stopped before TLIN";
-    }
-    std::string err = tt::writeFileAtomic(csvPath, tt::csvText(hist));
-    if (err.empty()) err = tt::writeFileAtomic(outPath, tt::listingText(*deck, spec, model, hist, "", warnings));
-    if (err.empty() && spec.linear) {
-        err = tt::writeFileAtomic(linPath, tt::linText(lin, spec.title, tt::frequencyResponses(spec, lin)));
-        if (err.empty() && lin.failure.empty()) err = tt::writeFileAtomic(mPath, tt::mText(lin, spec.title));
-    }
+    // Every output goes to a private temporary file first; all are renamed
+    // together at the end, so the files of PREFIX are all of one run.
+    tt::AtomicFile csv, out, linFile, mFile;
+    std::string err = csv.open(csvPath);
+    if (err.empty()) err = out.open(outPath);
+    if (err.empty() && spec.linear) err = linFile.open(linPath);
+    if (err.empty() && spec.linear) err = mFile.open(mPath);
     if (!err.empty()) {
         std::cerr << "treetops: error: " << err << "\n";
         return 1;
     }
+    // the rows are streamed to the .csv as they are computed: memory stays bounded
+    tt::Recorder recorder;
+    recorder.keepRows = false;
+    recorder.begin = [&](const std::vector<std::string>& names) { return csv.write(tt::csvHeader(names)); };
+    recorder.row = [&](double t, const std::vector<double>& row) { return csv.write(tt::csvRow(t, row)); };
+    recorder.stop = &stopSignal;
+    recorder.stopCause = [] { return signalName(stopSignal) + " at " + utcNow(); };
+    installSignalHandlers();
+    const tt::History hist = tt::simulate(spec, model, [&](double f) { progress(f); }, hook, recorder);
+    if (spec.linear && !linDone) {
+        lin.tlin = spec.linear->tlin;
+        lin.failure = "the simulation stopped before TLIN";
+    }
+    csv.write(tt::csvIncomplete(hist));
+    err = csv.flush();
+    if (err.empty()) {
+        // the listing's tables are read back from the .csv, one table at a time
+        out.write(tt::listingHead(*deck, spec, model, hist.controllerListing, "", warnings));
+        if (!tt::writeTables(hist, tt::csvRows(csv.temporary(), hist.names.size()),
+                             [&](std::string_view text) { out.write(text); }))
+            err = "cannot read back " + csv.temporary() + " for the listing";
+        if (err.empty()) err = out.flush();
+    }
+    if (err.empty() && spec.linear) {
+        err = linFile.write(tt::linText(lin, spec.title, tt::frequencyResponses(spec, lin)));
+        if (err.empty() && lin.failure.empty()) err = mFile.write(tt::mText(lin, spec.title));
+    }
+    for (tt::AtomicFile* f : {&csv, &out, &linFile, &mFile})
+        if (err.empty() && f->isOpen() && !(f == &mFile && !lin.failure.empty())) err = f->commit();
+    if (!err.empty()) {
+        std::cerr << "treetops: error: " << err << "\n"
+                  << "treetops: the run's outputs were not written (free space, or raise the file size limit); "
+                  << "files of " << prefix << " from an earlier run are unchanged\n";
+        return 1;
+    }
+    // an earlier run's linear model must not pass for this run's
+    if (!spec.linear) removeStale({linPath, mPath});
+    else if (!lin.failure.empty()) removeStale({mPath});
     if (spec.linear && !lin.failure.empty())
         std::cerr << "treetops: linearization failed: " << lin.failure << "\n";
+    if (stopSignal != 0) {
+        std::cerr << "treetops: " << hist.failCause << ": stopped at t = " << hist.failTime << "\n"
+                  << "treetops: the rows computed so far are in " << csvPath << " and " << outPath
+                  << " (marked incomplete)\n";
+        return 128 + stopSignal;
+    }
     if (!hist.complete) {
         std::cerr << "treetops: simulation failed at t = " << hist.failTime << ": " << hist.failCause << "\n"
                   << "treetops: the rows computed so far are in " << csvPath << " and " << outPath << "\n";

@@ -259,7 +259,8 @@ TEST_CASE("runner: a run of treetops on an unsaved model, and a cancelled one") 
     for (const auto& e : fs::directory_iterator(fs::path(path).parent_path()))
         CHECK(e.path().filename().string().rfind(".treeset-run", 0) != 0);
 
-    // A long run, cancelled: it ends at once and writes nothing.
+    // A long run, cancelled: it ends at once, and what it computed is kept,
+    // marked incomplete (SIGTERM stops treetops after the current step).
     fs::remove(prefix + ".out");
     fs::remove(prefix + ".csv");
     doc.replace(static_cast<int>(doc.items().size()) - 1, makeCard("TIME", {"", "1e4", "1"}));
@@ -280,7 +281,11 @@ TEST_CASE("runner: a run of treetops on an unsaved model, and a cancelled one") 
     }
     REQUIRE(slow.state() == Run::State::Done);
     CHECK(slow.cancelled());
-    CHECK(slow.outputs().empty());
+    CHECK(slow.outputs() == std::vector<std::string>{prefix + ".out", prefix + ".csv"});
     CHECK(slow.status().rfind("cancelled after ", 0) == 0);
-    CHECK_FALSE(fs::exists(prefix + ".csv"));
+    std::ifstream csv(prefix + ".csv");
+    std::string line, last;
+    while (std::getline(csv, line)) last = line;
+    CHECK(last.rfind("# incomplete: t=", 0) == 0);
+    CHECK(last.find(": interrupted by SIGTERM at ") != std::string::npos);
 }
