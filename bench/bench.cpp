@@ -119,8 +119,14 @@ struct Built {
 
 Built build(const std::string& text) {
     Built b;
-    const std::string path = fmt::format("/tmp/tt_bench_{}.dat", ::getpid());
-    std::ofstream(path) << text;
+    // a fresh file (mkstemps: O_EXCL), never one planted at a predictable name
+    std::string path = "/tmp/tt_bench_XXXXXX.dat";
+    const int fd = ::mkstemps(path.data(), 4);
+    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
+        if (fd >= 0) ::close(fd);
+        return b;
+    }
+    ::close(fd);
     tt::Diagnostics d;
     tt::DeckPtr deck = tt::readDeck(path, d);
     b.spec = tt::buildSpec(*deck, d);

@@ -89,8 +89,12 @@ keys F3
 wait_for "Running treetops on a copy of long.dat" 3
 keys c
 wait_for "treetops cancelled" 10
-check treeset_tmux2_cancelled "screen | grep -q 'cancelled after' && screen | grep -q 'Output files: none written by this run'" "$(screen | head -8)"
-check treeset_tmux2_cancel_cleaned "! ls -A | grep -q '^\.treeset-run' && [ ! -e long.csv ]" "$(ls -A)"
+# a cancelled (SIGTERM) run keeps the rows it computed, marked incomplete;
+# its report (now with the listing's tail) is read from the top
+keys Home
+sleep 0.3
+check treeset_tmux2_cancelled "screen | grep -q 'cancelled after' && screen | grep -q 'long.csv  (time histories)'" "$(screen | head -16)"
+check treeset_tmux2_cancel_cleaned "! ls -A | grep -q '^\.treeset-run' && tail -1 long.csv | grep -q '^# incomplete: t=.*: interrupted by SIGTERM at '" "$(ls -A)"
 keys q
 keys F10
 wait_for treeset-exited 5
