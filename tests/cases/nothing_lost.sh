@@ -10,7 +10,7 @@ cd "$(dirname "$0")/../.."
 SRC=$PWD
 BIN=${TT_BIN:-$PWD/build}
 T=$(mktemp -d "${TMPDIR:-/tmp}/nothing_lost.XXXXXX")
-trap 'rm -rf "$T"' EXIT
+trap 'umount "$T/full" 2>/dev/null; rm -rf "$T"' EXIT
 
 pass() { echo "PASS $1"; }
 fail() { echo "FAIL $1: $2"; }
@@ -101,6 +101,22 @@ if [ "$rc" -eq 1 ] && grep -q "cannot write $T/w.out" "$T/wfail2.log" && cmp -s 
     pass "lost/listing_write_error: the .out write error keeps the new .csv from standing beside the old .out"
 else
     fail "lost/listing_write_error" "exit $rc: $(head -2 "$T/wfail2.log")"
+fi
+
+# A full disk: a 64 KiB tmpfs (needs root; skipped without it).
+mkdir -p "$T/full"
+if mount -t tmpfs -o size=64k tmpfs "$T/full" 2>/dev/null; then
+    "$BIN/treetops" "$T/w.dat" -o "$T/full/w" > "$T/full.log" 2>&1
+    rc=$?
+    if [ "$rc" -eq 1 ] && grep -q "^treetops: error: cannot write $T/full/w.csv: No space left on device" "$T/full.log" \
+        && [ -z "$(ls -A "$T/full")" ]; then
+        pass "lost/disk_full: exit 1, the .csv named with \"No space left on device\", nothing left on the full disk"
+    else
+        fail "lost/disk_full" "exit $rc: $(head -2 "$T/full.log"); left: $(ls -A "$T/full" | tr '\n' ' ')"
+    fi
+    umount "$T/full"
+else
+    echo "NOTE cannot mount a small tmpfs (not root?): the full-disk check is skipped"
 fi
 
 # 4. Stale linear models: a good LINEAR run writes .lin and .m; a run whose
