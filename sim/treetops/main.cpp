@@ -138,6 +138,72 @@ void removeStale(const std::vector<std::string>& paths) {
             std::cerr << "treetops: removed " << p << " of an earlier run (this run writes none)\n";
 }
 
+// The outputs of a run: each written to a private temporary file (the .csv
+// row by row as the rows are computed), all renamed together at the end, so
+// the files of PREFIX are all of one run, or none is written.
+struct RunOutputs {
+    std::string csvPath, outPath, linPath, mPath;
+    tt::AtomicFile csv, out, lin, m;
+
+    std::string open(bool linear) {
+        std::string err = csv.open(csvPath);
+        if (err.empty()) err = out.open(outPath);
+        if (err.empty() && linear) err = lin.open(linPath);
+        if (err.empty() && linear) err = m.open(mPath);
+        return err;
+    }
+
+    // Streams the rows to the .csv: memory stays bounded; stops on a signal.
+    tt::Recorder recorder() {
+        tt::Recorder r;
+        r.keepRows = false;
+        r.begin = [this](const std::vector<std::string>& names) { return csv.write(tt::csvHeader(names)); };
+        r.row = [this](double t, const std::vector<double>& row) { return csv.write(tt::csvRow(t, row)); };
+        r.stop = &stopSignal;
+        r.stopCause = [] { return signalName(stopSignal) + " at " + utcNow(); };
+        return r;
+    }
+
+    // The .out, whose tables are read back from the .csv one table at a time.
+    std::string writeListing(const tt::History& hist, const std::string& head) {
+        out.write(head);
+        if (!tt::writeTables(hist, tt::csvRows(csv.temporary(), hist.names.size()),
+                             [this](std::string_view text) { out.write(text); }))
+            return "cannot read back " + csv.temporary() + " for the listing";
+        return out.flush();
+    }
+
+    // Completes and renames every file; "" or the error, already reported.
+    std::string finish(const tt::History& hist, const std::string& listingHead, const tt::LinearModel* lm,
+                       const tt::ModelSpec& spec, const std::string& prefix) {
+        csv.write(tt::csvIncomplete(hist));
+        std::string err = csv.flush();
+        if (err.empty()) err = writeListing(hist, listingHead);
+        if (err.empty() && lm) err = lin.write(tt::linText(*lm, spec.title, tt::frequencyResponses(spec, *lm)));
+        if (err.empty() && lm && lm->failure.empty()) err = m.write(tt::mText(*lm, spec.title));
+        if (lm && !lm->failure.empty()) m.discard();   // a failed linearization has no .m
+        std::vector<std::string> renamed;
+        for (tt::AtomicFile* f : {&csv, &out, &lin, &m}) {
+            if (!err.empty() || !f->isOpen()) continue;
+            err = f->commit();
+            if (err.empty()) renamed.push_back(f->target());
+        }
+        if (err.empty()) {
+            // an earlier run's linear model must not pass for this run's
+            if (!lm) removeStale({linPath, mPath});
+            else if (!lm->failure.empty()) removeStale({mPath});
+            return "";
+        }
+        std::cerr << "treetops: error: " << err << "\n";
+        if (renamed.empty())
+            std::cerr << "treetops: none of the run's outputs was written (free some space, or raise the file size "
+                         "limit); the files of " << prefix << " from an earlier run are unchanged\n";
+        else
+            for (const std::string& f : renamed) std::cerr << "treetops: only " << f << " is of this run\n";
+        return err;
+    }
+};
+
 // Runs a program with an argument vector (never through a shell, so no name
 // is ever interpreted); its exit status, or -1 when it could not run.
 int runProgram(const std::vector<std::string>& args) {
@@ -253,55 +319,24 @@ int main(int argc, char** argv) {
             linDone = true;
         };
     }
-    // Every output goes to a private temporary file first; all are renamed
-    // together at the end, so the files of PREFIX are all of one run.
-    tt::AtomicFile csv, out, linFile, mFile;
-    std::string err = csv.open(csvPath);
-    if (err.empty()) err = out.open(outPath);
-    if (err.empty() && spec.linear) err = linFile.open(linPath);
-    if (err.empty() && spec.linear) err = mFile.open(mPath);
-    if (!err.empty()) {
+    RunOutputs files;
+    files.csvPath = csvPath;
+    files.outPath = outPath;
+    files.linPath = linPath;
+    files.mPath = mPath;
+    if (const std::string err = files.open(spec.linear.has_value()); !err.empty()) {
         std::cerr << "treetops: error: " << err << "\n";
         return 1;
     }
-    // the rows are streamed to the .csv as they are computed: memory stays bounded
-    tt::Recorder recorder;
-    recorder.keepRows = false;
-    recorder.begin = [&](const std::vector<std::string>& names) { return csv.write(tt::csvHeader(names)); };
-    recorder.row = [&](double t, const std::vector<double>& row) { return csv.write(tt::csvRow(t, row)); };
-    recorder.stop = &stopSignal;
-    recorder.stopCause = [] { return signalName(stopSignal) + " at " + utcNow(); };
     installSignalHandlers();
-    const tt::History hist = tt::simulate(spec, model, [&](double f) { progress(f); }, hook, recorder);
+    const tt::History hist = tt::simulate(spec, model, [&](double f) { progress(f); }, hook, files.recorder());
     if (spec.linear && !linDone) {
         lin.tlin = spec.linear->tlin;
         lin.failure = "the simulation stopped before TLIN";
     }
-    csv.write(tt::csvIncomplete(hist));
-    err = csv.flush();
-    if (err.empty()) {
-        // the listing's tables are read back from the .csv, one table at a time
-        out.write(tt::listingHead(*deck, spec, model, hist.controllerListing, "", warnings));
-        if (!tt::writeTables(hist, tt::csvRows(csv.temporary(), hist.names.size()),
-                             [&](std::string_view text) { out.write(text); }))
-            err = "cannot read back " + csv.temporary() + " for the listing";
-        if (err.empty()) err = out.flush();
-    }
-    if (err.empty() && spec.linear) {
-        err = linFile.write(tt::linText(lin, spec.title, tt::frequencyResponses(spec, lin)));
-        if (err.empty() && lin.failure.empty()) err = mFile.write(tt::mText(lin, spec.title));
-    }
-    for (tt::AtomicFile* f : {&csv, &out, &linFile, &mFile})
-        if (err.empty() && f->isOpen() && !(f == &mFile && !lin.failure.empty())) err = f->commit();
-    if (!err.empty()) {
-        std::cerr << "treetops: error: " << err << "\n"
-                  << "treetops: the run's outputs were not written (free space, or raise the file size limit); "
-                  << "files of " << prefix << " from an earlier run are unchanged\n";
+    const std::string listingHead = tt::listingHead(*deck, spec, model, hist.controllerListing, "", warnings);
+    if (const std::string err = files.finish(hist, listingHead, spec.linear ? &lin : nullptr, spec, prefix); !err.empty())
         return 1;
-    }
-    // an earlier run's linear model must not pass for this run's
-    if (!spec.linear) removeStale({linPath, mPath});
-    else if (!lin.failure.empty()) removeStale({mPath});
     if (spec.linear && !lin.failure.empty())
         std::cerr << "treetops: linearization failed: " << lin.failure << "\n";
     if (stopSignal != 0) {
