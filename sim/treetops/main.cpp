@@ -355,7 +355,8 @@ int main(int argc, char** argv) {
         std::error_code ec;
         const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
         const std::string treeplot = ec ? std::string("treeplot") : (self.parent_path() / "treeplot").string();
-        const std::vector<std::string> args{treeplot, csvPath, "ALL", "-o", prefix + ".png"};
+        // "--": a PREFIX starting with '-' is a file name, not an option
+        const std::vector<std::string> args{treeplot, "-o", prefix + ".png", "--", csvPath, "ALL"};
         if (runProgram(args) != 0) std::cerr << "treetops: warning: the plot failed: " << treeplot << " " << csvPath << " ALL -o " << prefix << ".png\n";
         else std::cerr << "treetops: plotted " << prefix << ".png\n";
     }

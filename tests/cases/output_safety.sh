@@ -32,6 +32,11 @@ cp "$SRC/data/pendulum.dat" "$T/w/pendulum.dat"
 if is_png "$T/w/$name-o.png" && [ "$(markers)" -eq 0 ]; then pass "safety/plot_odd_prefix: -o PREFIX with shell syntax: plot made, no command ran"
 else fail "safety/plot_odd_prefix" "$(ls "$T/w"; tail -3 "$T/plot2.log")"; fi
 
+# a PREFIX that starts with '-' reaches treeplot as a file name
+(cd "$T/w" && "$BIN/treetops" --plot pendulum.dat -o "-dash" > "$T/plot3.log" 2>&1)
+is_png "$T/w/-dash.png" && pass "safety/plot_dash_prefix: -o -dash plots into -dash.png" \
+    || fail "safety/plot_dash_prefix" "$(tail -2 "$T/plot3.log")"
+
 # 2. treeplot: column names and a title with backquotes, $( ), @ macros,
 # system(), quotes; a newline in the title. Plot made, no marker.
 if command -v gnuplot > /dev/null; then
