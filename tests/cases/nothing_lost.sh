@@ -63,7 +63,10 @@ left=$(find "$T" -name '.*tmp*' | wc -l)
 # 2. Memory: ten times the rows, about the same peak memory (KiB).
 pendulum 200.0 > "$T/m1.dat"
 pendulum 2000.0 > "$T/m10.dat"
-peak() { /usr/bin/time -f %M "$BIN/treetops" "$1" -o "$2" 2>&1 >/dev/null | tail -1; }
+# (under AddressSanitizer freed memory is held in quarantine: none for this check)
+peak() {
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}quarantine_size_mb=0" /usr/bin/time -f %M "$BIN/treetops" "$1" -o "$2" 2>&1 >/dev/null | tail -1
+}
 if [ -x /usr/bin/time ]; then
     k1=$(peak "$T/m1.dat" "$T/m1"); k10=$(peak "$T/m10.dat" "$T/m10")
     r1=$(grep -c '^[0-9]' "$T/m1.csv"); r10=$(grep -c '^[0-9]' "$T/m10.csv")

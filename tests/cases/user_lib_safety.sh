@@ -136,6 +136,16 @@ if [ "$rc" -eq 1 ] && grep -Eq "USER 1 output at t=0: ${x256}\$" "$T/fill.log"; 
 else
     fail "userlib/message_cut" "exit $rc: $(grep -m1 'USER 1' "$T/fill.log" | sed "s/${x256}/<256 x>/" | cut -c1-200)"
 fi
+# the only block: its buffer ends the allocation (AddressSanitizer reported a
+# 257-byte heap-buffer-overflow READ here before the fix, under make check-asan)
+deck hostile.so fill_entry > "$T/fill1.dat"
+"$BIN/treetops" "$T/fill1.dat" -o "$T/fill1" > "$T/fill1.log" 2>&1
+rc=$?
+if [ "$rc" -eq 1 ] && grep -Eq "USER 1 output at t=0: ${x256}\$" "$T/fill1.log" && ! grep -q AddressSanitizer "$T/fill1.log"; then
+    pass "userlib/message_cut_last: the last block's unterminated message is cut at the buffer's end"
+else
+    fail "userlib/message_cut_last" "exit $rc: $(grep -m1 'USER 1\|Sanitizer' "$T/fill1.log" | sed "s/${x256}/<256 x>/" | cut -c1-200)"
+fi
 y256=$(printf 'y%.0s' $(seq 256))
 deck hostile.so initfill_entry > "$T/initfill.dat"
 "$BIN/treetops" "$T/initfill.dat" -o "$T/initfill" > "$T/initfill.log" 2>&1
