@@ -339,7 +339,8 @@ int main(int argc, char** argv) {
         return 1;
     if (spec.linear && !lin.failure.empty())
         std::cerr << "treetops: linearization failed: " << lin.failure << "\n";
-    if (stopSignal != 0) {
+    // (a signal after the last row leaves a complete run: it is reported as such)
+    if (stopSignal != 0 && !hist.complete) {
         std::cerr << "treetops: " << hist.failCause << ": stopped at t = " << hist.failTime << "\n"
                   << "treetops: the rows computed so far are in " << csvPath << " and " << outPath
                   << " (marked incomplete)\n";
