@@ -129,6 +129,9 @@ std::string inspectUserLibrary(const std::string& path, const std::string& symbo
     if (::stat(file.c_str(), &st) != 0)
         return cannot + std::strerror(errno) + " (build it, or correct the path: it is relative to the deck file)";
     if (!S_ISREG(st.st_mode)) return cannot + "not a regular file";
+    // the whole file is read: a bound keeps a wrong path from exhausting memory
+    constexpr off_t kMaxLibraryBytes = off_t{1} << 30;
+    if (st.st_size > kMaxLibraryBytes) return cannot + "larger than 1 GiB: not a controller library";
     // O_NONBLOCK: a file replaced by a FIFO after the stat cannot block the check
     const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) return cannot + std::strerror(errno);
