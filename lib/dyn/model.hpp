@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 #include "dyn/linalg.hpp"
 #include "model/spec.hpp"
-#include "sim/func.hpp"
+#include "model/func.hpp"
 
 namespace tt {
 

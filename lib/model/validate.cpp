@@ -10,6 +10,7 @@
 #include <tuple>
 #include <Eigen/Dense>
 #include <fmt/format.h>
+#include "model/func.hpp"
 #include "model/names.hpp"
 
 namespace tt {
@@ -202,80 +203,15 @@ bool isSphereRot(const HingeSpec& h, int dof) { return h.type == HingeType::Sphe
 
 // --------------------------------------------------------- functions (§5)
 
-// Value of a function at t (TABLE: linear between points, enough for the
-// initial-angle test of the GIMBAL axes).
-double funcValue(const FuncSpec& f, double t) {
-    switch (f.type) {
-        case FuncType::Const: return f.value;
-        case FuncType::Step: return t < f.t0 ? 0 : f.amp;
-        case FuncType::Ramp: return t < f.t0 ? 0 : f.slope * (t - f.t0);
-        case FuncType::Sine: return t < f.t0 ? 0 : f.amp * std::sin(2 * M_PI * f.freq * (t - f.t0) + f.phase);
-        case FuncType::Pulse: return (t >= f.t0 && t < f.t0 + f.width) ? f.amp : 0;
-        case FuncType::Cycloid: {
-            if (t < f.t0) return 0;
-            if (f.duration <= 0 || t >= f.t0 + f.duration) return f.amp;
-            double sfrac = (t - f.t0) / f.duration;
-            return f.amp * (sfrac - std::sin(2 * M_PI * sfrac) / (2 * M_PI));
-        }
-        case FuncType::Table: {
-            const std::vector<double>& T = f.tableT;
-            const std::vector<double>& V = f.tableV;
-            if (T.empty() || V.size() != T.size()) return 0;
-            if (t <= T.front()) return V.front();
-            if (t >= T.back()) return V.back();
-            size_t i = static_cast<size_t>(std::upper_bound(T.begin(), T.end(), t) - T.begin()) - 1;
-            return V[i] + (V[i + 1] - V[i]) * (t - T[i]) / (T[i + 1] - T[i]);
-        }
-    }
-    return 0;
-}
-
-// End slopes of the natural cubic spline through the TABLE (linear for 2 points).
-std::pair<double, double> tableEndSlopes(const std::vector<double>& t, const std::vector<double>& v) {
-    size_t n = t.size() - 1;
-    std::vector<double> h(n), M(n + 1, 0.0);
-    for (size_t i = 0; i < n; ++i) h[i] = t[i + 1] - t[i];
-    if (n >= 2) {
-        // Thomas algorithm for the interior second derivatives (M0 = Mn = 0).
-        std::vector<double> diag(n + 1), rhs(n + 1);
-        for (size_t i = 1; i < n; ++i) {
-            diag[i] = 2 * (h[i - 1] + h[i]);
-            rhs[i] = 6 * ((v[i + 1] - v[i]) / h[i] - (v[i] - v[i - 1]) / h[i - 1]);
-        }
-        for (size_t i = 2; i < n; ++i) {
-            double w = h[i - 1] / diag[i - 1];
-            diag[i] -= w * h[i - 1];
-            rhs[i] -= w * rhs[i - 1];
-        }
-        for (size_t i = n - 1; i >= 1; --i) M[i] = (rhs[i] - h[i] * M[i + 1]) / diag[i];
-    }
-    double s0 = (v[1] - v[0]) / h[0] - h[0] * (2 * M[0] + M[1]) / 6;
-    double sn = (v[n] - v[n - 1]) / h[n - 1] + h[n - 1] * (M[n - 1] + 2 * M[n]) / 6;
-    return {s0, sn};
-}
-
-// A discontinuity of a function: at time t its value and/or its slope jump.
-struct Jump { double t; bool value; bool slope; };
-
-std::vector<Jump> funcJumps(const FuncSpec& f) {
-    constexpr double tiny = 1e-9;
-    switch (f.type) {
-        case FuncType::Step: return {{f.t0, f.amp != 0, false}};
-        case FuncType::Ramp: return {{f.t0, false, f.slope != 0}};
-        case FuncType::Sine:   // 0 before T0, AMP·sin(PHASE) and slope 2π FREQ AMP cos(PHASE) after
-            return {{f.t0, f.amp != 0 && std::abs(std::sin(f.phase)) > tiny,
-                     f.amp != 0 && f.freq != 0 && std::abs(std::cos(f.phase)) > tiny}};
-        case FuncType::Pulse: return {{f.t0, f.amp != 0, false}, {f.t0 + f.width, f.amp != 0, false}};
-        case FuncType::Table: {
-            if (f.tableT.size() < 2 || f.tableV.size() != f.tableT.size()) return {};
-            auto [s0, sn] = tableEndSlopes(f.tableT, f.tableV);
-            double scale = 0;
-            for (double x : f.tableV) scale = std::max(scale, std::abs(x));
-            double tol = tiny * std::max(scale, 1.0) / std::max(f.tableT.back() - f.tableT.front(), 1e-300);
-            return {{f.tableT.front(), false, std::abs(s0) > tol}, {f.tableT.back(), false, std::abs(sn) > tol}};
-        }
-        default: return {};   // CONST, CYCLOID: smooth (CYCLOID's slope is 0 at both ends)
-    }
+// The validator evaluates FUNC cards with the simulation's own Func (model/func.hpp),
+// so a jump it refuses and a breakpoint the integrator restarts at are the same
+// thing. Only for a card that checkFuncs accepts (a TABLE of >= 2 increasing times).
+bool funcUsable(const FuncSpec& f) {
+    if (f.type != FuncType::Table) return true;
+    if (f.tableT.size() < 2 || f.tableV.size() != f.tableT.size()) return false;
+    for (size_t i = 1; i < f.tableT.size(); ++i)
+        if (!(f.tableT[i] > f.tableT[i - 1])) return false;
+    return true;
 }
 
 void checkFuncs(Ctx& c) {
@@ -309,14 +245,15 @@ void checkHPresc(Ctx& c, const HPrescSpec& p, const HingeSpec& h) {
     if (!c.spec.time) return;
     double t0 = c.spec.time->t0, tf = c.spec.time->tf;
     bool pos = p.mode == PrescMode::Pos;
-    for (const Jump& j : funcJumps(*f)) {
-        if (!(j.t > t0 && j.t < tf)) continue;
+    if (!funcUsable(*f)) return;   // its own errors are reported by checkFuncs
+    for (const FuncBreak& b : Func(*f).discontinuities(t0, tf)) {
+        if (!(b.t > t0 && b.t < tf)) continue;
         // POS: the function is the coordinate (value and slope must be continuous);
         // RATE: the function is the rate (its value must be continuous).
-        if (j.value || (pos && j.slope))
+        if (b.order == 0 || (pos && b.order == 1))
             c.error(p.src, 3, fmt::format("HPRESC {} {} field FUNC: FUNC {} ({}) makes the {} of DOF {} jump at t={}, inside (T0, TF)",
                                           p.hinge, p.dof, f->id, funcTypeName(f->type),
-                                          pos && j.value ? "coordinate" : "rate", p.dof, j.t));
+                                          pos && b.order == 0 ? "coordinate" : "rate", p.dof, b.t));
     }
 }
 
@@ -372,7 +309,7 @@ void checkHingeCards(Ctx& c) {
 double initialAngle(const ModelSpec& s, int hinge, int dof) {
     if (const HPrescSpec* p = findPresc(s, hinge, dof)) {
         const FuncSpec* f = findFunc(s, p->func);
-        if (p->mode == PrescMode::Pos && f) return funcValue(*f, s.time ? s.time->t0 : 0);
+        if (p->mode == PrescMode::Pos && f && funcUsable(*f)) return Func(*f).eval(s.time ? s.time->t0 : 0).v;
     }
     for (const HInitSpec& i : s.hinit)
         if (i.hinge == hinge && i.dof == dof && i.q0) return *i.q0;

@@ -3,7 +3,7 @@
 #include <doctest/doctest.h>
 #include <cmath>
 #include <numbers>
-#include "sim/func.hpp"
+#include "model/func.hpp"
 
 using namespace tt;
 using doctest::Approx;

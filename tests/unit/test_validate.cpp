@@ -3,6 +3,7 @@
 // is on line L + k/6 at column 9 + 12·(k mod 6).
 #include <doctest/doctest.h>
 #include <cmath>
+#include "model/func.hpp"
 #include "model/validate.hpp"
 #include "test_validate_util.hpp"
 
@@ -222,6 +223,28 @@ TEST_CASE("validate: GIMBAL axes dependent at the initial angles") {
     // θ2 = π/2 − 0.2: σmin = sqrt(1 − cos 0.2) ≈ 0.141, no warning.
     s.hinit[0].q0 = M_PI / 2 - 0.2;
     CHECK(run(s).warningCount() == 0);
+}
+
+// The validator evaluates a FUNC as the simulation does (one Func, model/func.hpp):
+// a POS TABLE's initial angle is the natural spline's value, not the chord's.
+TEST_CASE("validate: a prescribed GIMBAL angle at T0 is the simulation's TABLE spline value") {
+    // Knots t = (-1, 1, 2), v = (0, c, c): by hand, h0 = 2, h1 = 1, the natural
+    // spline's interior moment is 6 M1 = 6 (0 - c/2), M1 = -c/2, and at t = 0
+    // S(0) = M1/12 + (c + c/3)/2 = 5c/8; the chord gives c/2.
+    const double c = 4 * M_PI / 5;   // spline: π/2 (locked); chord: 2π/5 (σmin ≈ 0.22)
+    FuncSpec f;
+    f.id = 1; f.type = FuncType::Table; f.tableT = {-1, 1, 2}; f.tableV = {0, c, c}; f.src = org(20);
+    CHECK(Func(f).eval(0).v == doctest::Approx(5 * c / 8).epsilon(1e-14));
+    ModelSpec s = pendulum();
+    s.time->tf = 1.5;   // the TABLE's last knot (a slope jump) lies after TF
+    s.hrot = {axis(1, {1, 0, 0}, 5), axis(1, {0, 1, 0}, 10), axis(1, {0, 0, 1}, 11)};
+    s.funcs.push_back(f);
+    HPrescSpec p;
+    p.hinge = 1; p.dof = 2; p.mode = PrescMode::Pos; p.func = 1; p.src = org(22);
+    s.hpresc.push_back(p);
+    Diagnostics d = run(s);
+    CHECK_MESSAGE(hasError(d, 11, 21, "linearly dependent"), dump(d));
+    CHECK_MESSAGE(d.errorCount() == 1, dump(d));
 }
 
 // spec §3–4 set no sign on K and C: negative values are models (a destabilizing

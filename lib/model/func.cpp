@@ -1,5 +1,5 @@
 // Function generators (deck.md §5). Every type but CONST is 0 before T0.
-#include "sim/func.hpp"
+#include "model/func.hpp"
 #include <algorithm>
 #include <cmath>
 #include <numbers>
