@@ -1,4 +1,5 @@
 #include "core/runner.hpp"
+#include "deck/format.hpp"
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -327,6 +328,27 @@ std::vector<std::string> Run::report() const {
         for (const std::string& l : out_.lines) v.push_back("  " + l);
     }
     return v;
+}
+
+// .treeset-run-<pid>.dat left in the deck's folder by a treeset that was killed
+// during a run (kill -9): removed when that pid is no longer alive.
+int removeStaleRunCopies(const std::string& deckPath) {
+    std::error_code ec;
+    fs::path dir = fs::absolute(deckPath, ec).parent_path();
+    const std::string head = ".treeset-run-", tail = ".dat";
+    int removed = 0;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() <= head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
+            name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+            continue;
+        std::optional<int> pid = parseInteger(name.substr(head.size(), name.size() - head.size() - tail.size()));
+        if (!pid || *pid <= 0 || *pid == ::getpid()) continue;
+        if (::kill(*pid, 0) == 0 || errno != ESRCH) continue;   // alive (or not ours to judge)
+        std::error_code rm;
+        if (fs::remove(it->path(), rm)) ++removed;
+    }
+    return removed;
 }
 
 }  // namespace tt::setup

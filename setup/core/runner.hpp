@@ -87,4 +87,8 @@ private:
     std::vector<std::pair<std::string, std::optional<long long>>> before_;   // output files and their times before the run
 };
 
+// Removes the run copies (.treeset-run-<pid>.dat) in the deck's folder whose
+// treeset is no longer alive; the number removed.
+int removeStaleRunCopies(const std::string& deckPath);
+
 }  // namespace tt::setup

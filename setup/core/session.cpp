@@ -6,25 +6,71 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 #include "core/runner.hpp"
 #include "core/wizard.hpp"
 #include "deck/document.hpp"
 #include "deck/format.hpp"
+#include "util/files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace tt::setup {
 
+namespace {
+
+// A journal line that is no answer: "\x01crashed at answer N".
+constexpr char kMarker = '\x01';
+constexpr const char* kCrashTag = "\x01" "crashed at answer ";
+
+volatile std::sig_atomic_t gAnswers = 0;   // answers handed out this session
+char gJournalPath[4096];                   // where a crash marker goes ("" = nowhere)
+
+// Async-signal-safe: the marker with the answer count, a line on stderr, then the signal again.
+extern "C" void onCrash(int sig) {
+    char line[64] = "\x01" "crashed at answer ";
+    size_t n = std::strlen(line);
+    char digits[16];
+    int d = 0;
+    for (long v = gAnswers; d == 0 || v > 0; v /= 10) digits[d++] = static_cast<char>('0' + v % 10);
+    while (d > 0) line[n++] = digits[--d];
+    line[n++] = '\n';
+    if (gJournalPath[0]) {
+        int fd = ::open(gJournalPath, O_WRONLY | O_APPEND | O_CREAT, 0644);
+        if (fd >= 0) {
+            ssize_t w = ::write(fd, line, n);
+            (void)w;
+            ::close(fd);
+        }
+        const char msg[] = "\ntreeset: internal error (crashed); the answers are kept in the journal: run treeset "
+                           "again and recover all but the last (the one it crashed on)\n";
+        ssize_t w = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+        (void)w;
+    }
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+}  // namespace
+
+void noteAnswer() { gAnswers = gAnswers + 1; }
+
 Journal::Journal(std::string deckPath) : path_(deckPath + ".journal"), deck_(std::move(deckPath)) {}
 
 void Journal::append(const std::string& line) {
+    if (disabled_) return;
     std::ofstream out(path_, std::ios::app | std::ios::binary);
     out << line << '\n';
     out.flush();
+    if (!out) ok_ = false;
 }
 
 void Journal::clear() {
+    if (disabled_) return;
     std::error_code ec;
     fs::remove(path_, ec);
 }
@@ -32,21 +78,133 @@ void Journal::clear() {
 std::vector<std::string> Journal::lines() const {
     std::ifstream in(path_, std::ios::binary);
     std::vector<std::string> v;
-    for (std::string l; std::getline(in, l);) v.push_back(l);
+    for (std::string l; std::getline(in, l);)
+        if (l.empty() || l[0] != kMarker) v.push_back(l);
     return v;
 }
 
-bool Journal::recoverable() const {
+int Journal::crashedAt() const {
+    std::ifstream in(path_, std::ios::binary);
+    int at = 0;
+    const std::string tag = kCrashTag;
+    for (std::string l; std::getline(in, l);)
+        if (l.compare(0, tag.size(), tag) == 0) at = parseInteger(l.substr(tag.size())).value_or(0);
+    return at;
+}
+
+bool Journal::pending() const { return !lines().empty(); }
+
+bool Journal::deckNewer() const {
     std::error_code ec;
-    if (!fs::exists(path_, ec) || fs::file_size(path_, ec) == 0) return false;
-    if (!fs::exists(deck_, ec)) return true;
-    return fs::last_write_time(path_, ec) >= fs::last_write_time(deck_, ec);
+    if (!fs::exists(deck_, ec) || !fs::exists(path_, ec)) return false;
+    return fs::last_write_time(deck_, ec) > fs::last_write_time(path_, ec);
+}
+
+bool Journal::recoverable() const { return pending() && !deckNewer(); }
+
+bool Journal::reset(const std::vector<std::string>& answers) {
+    std::string text;
+    for (const std::string& a : answers) text += a + "\n";
+    if (writeFileAtomic(path_, text).empty()) return true;
+    ok_ = false;
+    return false;
+}
+
+std::string Journal::keepAside() {
+    std::string to = path_ + ".old";
+    std::error_code ec;
+    for (int k = 2; fs::exists(to, ec); ++k) to = path_ + ".old." + std::to_string(k);
+    fs::rename(path_, to, ec);
+    return ec ? path_ : to;
+}
+
+void Journal::armCrashMarker() {
+    std::snprintf(gJournalPath, sizeof gJournalPath, "%s", path_.c_str());
+    gAnswers = 0;
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, onCrash);
 }
 
 std::string JournalAsker::line(const Question& q) {
     std::string l = inner_.line(q);
-    journal_.append(l);
+    if (held_ > 0) --held_;
+    else journal_.append(l);
+    noteAnswer();
     return l;
+}
+
+std::string JournalNotice::line(const Question& q) {
+    std::string l = inner_.line(q);
+    if (!journal_.ok() && !journal_.disabled() && !told_) {
+        told_ = true;
+        inner_.error(fmt::format("cannot write the journal {}: the answers of this session are not kept (is the folder "
+                                 "read-only?); save the deck somewhere writable to keep the work",
+                                 journal_.path()));
+    }
+    return l;
+}
+
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string shortQuoted(const std::string& s) { return "\"" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "\""; }
+
+}  // namespace
+
+std::vector<std::string> recoverJournal(Asker& ui, Journal& journal, RecoverMode mode, std::string& note) {
+    note.clear();
+    if (!journal.pending()) {
+        journal.clear();   // empty or only a marker: nothing to lose
+        return {};
+    }
+    std::vector<std::string> lines = journal.lines();
+    const size_t n = lines.size();
+    const int crashed = journal.crashedAt();
+    const size_t safe = crashed > 0 && static_cast<size_t>(crashed) <= n ? crashed - 1 : n - 1;
+    std::string about = fmt::format("{} holds {} answers of an unfinished session", journal.path(), n);
+    if (crashed > 0 && static_cast<size_t>(crashed) <= n)
+        about += fmt::format(" (treeset crashed on answer {}, {})", crashed, shortQuoted(lines[crashed - 1]));
+    if (journal.deckNewer()) about += "; the deck was written after them, so they may no longer fit it";
+    std::string choice;
+    if (mode == RecoverMode::Keep) {
+        journal.disable();
+        note = about + "; not recovered, as the input is not a terminal: the journal is kept and this session is not "
+                       "journalled; run treeset with --recover to replay them, or --fresh to start afresh";
+        return {};
+    }
+    if (mode == RecoverMode::Fresh) choice = "no";
+    else if (mode == RecoverMode::Recover) choice = crashed > 0 ? "but-last" : "all";
+    else {
+        const std::vector<std::string> choices{"all", "but-last", "no"};
+        Question q{about + "; recover them?",
+                   fmt::format("all: replay the {} answers and go on where the session stopped; but-last: replay the "
+                               "first {}{}; no: start afresh (the journal is kept as {}.old)",
+                               n, safe, crashed > 0 ? ", without the answer it crashed on" : "", journal.path()),
+                   crashed > 0 ? "but-last" : "all", choices, [choices](const std::string& a) {
+                       std::string l = lower(a);
+                       bool known = l == "yes" || l == "y" || l == "n" ||
+                                    std::find(choices.begin(), choices.end(), l) != choices.end();
+                       return known ? "" : fmt::format("expected all, but-last or no, got \"{}\"", a);
+                   }};
+        choice = lower(ask(ui, q));
+        if (choice == "yes" || choice == "y") choice = q.dflt;
+        if (choice == "n") choice = "no";
+    }
+    if (choice == "no") {
+        note = about + "; not recovered: kept as " + journal.keepAside();
+        return {};
+    }
+    if (choice == "but-last") {
+        lines.resize(safe);
+        note = fmt::format("{}; replaying the first {} (all {} kept in {})", about, safe, n, journal.keepAside());
+    } else {
+        note = fmt::format("{}; replaying them", about);
+    }
+    journal.reset(lines);
+    return lines;
 }
 
 std::string ReplayAsker::line(const Question& q) {

@@ -12,23 +12,62 @@
 namespace tt::setup {
 
 // NAME.journal: every answer line of the session, appended and flushed as typed.
+// A crash (SIGSEGV, SIGABRT ...) appends a marker line naming the answer being
+// handled, so that recovery can leave that answer out.
 class Journal {
 public:
     explicit Journal(std::string deckPath);
     const std::string& path() const { return path_; }
     void append(const std::string& line);
     void clear();                               // after a save
-    std::vector<std::string> lines() const;
+    std::vector<std::string> lines() const;     // the answers (crash markers left out)
     // A non-empty journal newer than the deck (or the deck does not exist).
     bool recoverable() const;
+    // A journal with answers, whatever its age.
+    bool pending() const;
+    // The deck was written after the journal's last answer.
+    bool deckNewer() const;
+    // The number of the answer (1-based) treeset was handling when it
+    // crashed, from the last crash marker; 0 when it did not crash.
+    int crashedAt() const;
+    // The journal becomes exactly these answers (atomically).
+    bool reset(const std::vector<std::string>& answers);
+    // Renamed to NAME.journal.old (NAME.journal.old.2 ... when taken); the new name.
+    std::string keepAside();
+    // No journal for this session (an old one is kept unread).
+    void disable() { disabled_ = true; }
+    bool disabled() const { return disabled_; }
+    // false once an answer could not be written (a read-only folder).
+    bool ok() const { return ok_; }
+    // Crash markers: from now on a fatal signal appends one to this journal.
+    void armCrashMarker();
 private:
     std::string path_, deck_;
+    bool disabled_ = false;
+    bool ok_ = true;
 };
+
+// Counts the answers handed out (replayed or typed), for the crash marker.
+void noteAnswer();
+
+// How the answers of an unfinished session are treated at start.
+enum class RecoverMode {
+    Ask,       // a terminal: ask (all, all but the last, no)
+    Recover,   // --recover: replay them (without the one that crashed)
+    Fresh,     // --fresh: start afresh, the journal kept as NAME.journal.old
+    Keep,      // not a terminal and neither option: keep the journal, do not recover
+};
+
+// The answers to replay from a journal left by an unfinished session; the
+// journal is reset to them (or kept aside, or disabled for Keep). `note` is
+// what to tell on stderr (Recover, Fresh, Keep); Ask asks through `ui`.
+std::vector<std::string> recoverJournal(Asker& ui, Journal& journal, RecoverMode mode, std::string& note);
 
 // Records every line the inner Asker returns in the journal.
 class JournalAsker : public Asker {
 public:
-    JournalAsker(Asker& inner, Journal& journal) : inner_(inner), journal_(journal) {}
+    // The first `held` answers are already in the journal (a recovery replays them).
+    JournalAsker(Asker& inner, Journal& journal, size_t held = 0) : inner_(inner), journal_(journal), held_(held) {}
     std::string line(const Question& q) override;
     void say(const std::string& t) override { inner_.say(t); }
     void error(const std::string& t) override { inner_.error(t); }
@@ -36,6 +75,22 @@ public:
 private:
     Asker& inner_;
     Journal& journal_;
+    size_t held_;
+};
+
+// Says once, as soon as an answer could not be journalled, that the answers
+// of this session are not kept (a read-only folder); never claims a journal.
+class JournalNotice : public Asker {
+public:
+    JournalNotice(Asker& inner, const Journal& journal) : inner_(inner), journal_(journal) {}
+    std::string line(const Question& q) override;
+    void say(const std::string& t) override { inner_.say(t); }
+    void error(const std::string& t) override { inner_.error(t); }
+    void problem(const std::string& t) override { inner_.problem(t); }
+private:
+    Asker& inner_;
+    const Journal& journal_;
+    bool told_ = false;
 };
 
 // Answers from a list first (a recovered journal), then from the inner Asker.

@@ -133,6 +133,31 @@ std::string Wizard::extField(const std::string& label, const std::string& card, 
     return ask(ui_, q);
 }
 
+namespace {
+
+// First-line fields a card leaves blank before its repeated fields start on
+// the continuation lines (deck.md §5, §6: TF, ZTF, SS coefficients; FUNC TABLE
+// points): never asked.
+bool layoutBlank(const std::string& name, int i) {
+    if (name == "TF") return i >= 3 && i < 6;
+    if (name == "ZTF") return i >= 4 && i < 6;
+    if (name == "SS") return i == 5;
+    return false;
+}
+
+// The label of field i: the card name and its key fields answered so far
+// (fieldInfo, not fields[k]: a card of repeated fields has no fixed ones).
+std::string fieldLabel(const std::string& name, const CardInfo& info, const std::vector<std::string>& v, int i) {
+    std::string label = name;
+    for (int k = 0; k < i && k < 2; ++k) {
+        const FieldInfo* f = fieldInfo(info, k);
+        if (f && !v[k].empty() && f->kind != Kind::Keyword) label += " " + v[k];
+    }
+    return label;
+}
+
+}  // namespace
+
 Item Wizard::askCard(const std::string& name, const Item* old, int index) {
     const CardInfo* info = cardInfo(name);
     if (info->isText) {
@@ -140,18 +165,20 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
                    [](const std::string&) { return std::string(); }};
         return makeTextCard(name, ask(ui_, q));
     }
+    // A new card of repeated fields: asked as the guided setup asks it, so the
+    // count of its repeated fields follows from its other fields.
+    if (!old && info->tail) return newRepeatedCard(name);
     std::vector<std::string> v;
     int n = static_cast<int>(info->fields.size());
     if (old) n = std::max(n, static_cast<int>(old->fields.size()));
-    if (info->tail && !old) n = askCount(ui_, fmt::format("{}: number of fields", name), n, 1, 120);
     for (int i = 0; i < n; ++i) {
         const FieldInfo* f = fieldInfo(*info, i);
-        if (!f || std::string(f->name) == "6") { v.push_back(i < (old ? (int)old->fields.size() : 0) ? old->fields[i] : ""); continue; }
-        std::string label = name;
-        for (int k = 0; k < i && k < 2; ++k) if (!v[k].empty() && cardInfo(name)->fields[k].kind != Kind::Keyword) label += " " + v[k];
+        const std::string oldValue = old && i < static_cast<int>(old->fields.size()) ? old->fields[i] : "";
+        if (!f || std::string(f->name) == "6" || layoutBlank(name, i)) { v.push_back(oldValue); continue; }
+        std::string label = fieldLabel(name, *info, v, i);
         int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
         std::optional<std::string> d;
-        if (old) d = i < static_cast<int>(old->fields.size()) ? old->fields[i] : "";
+        if (old) d = oldValue;
         Question q = fieldQuestion(label, name, i, owner, d, false);
         if (info->extension) {
             // The simulation's checks on the card: the answers so far, the old values after.
@@ -162,6 +189,23 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
         v.push_back(ask(ui_, q));
     }
     return makeCard(name, v);
+}
+
+// OUTPUT, FUNC, TF, ZTF, SS and USERPAR added in the editor: the questions of
+// the guided setup, which know how many repeated fields the card needs.
+Item Wizard::newRepeatedCard(const std::string& name) {
+    if (name == "OUTPUT") return makeCard("OUTPUT", askOutputNames(6));
+    if (name == "FUNC") return funcCard(newId("FUNC", context().funcs()));
+    if (name == "USERPAR") {
+        std::string id = field("USERPAR", "USERPAR", 0);
+        int np = askCount(ui_, "USERPAR " + id + ": number of real parameters", 1, 1, 600,
+                          "an integer from 1 to 600; the library reads them as p[0] ... (see treetops_user.h)");
+        std::vector<std::string> p = reals(fmt::format("USERPAR {}: the {} parameters P1 ... P{}", id, np, np), np,
+                                           "reals separated by blanks, in order");
+        p.insert(p.begin(), id);
+        return makeCard("USERPAR", p);
+    }
+    return blockCard(name, newId(name, allBlockIds(context().spec)));
 }
 
 std::vector<std::string> Wizard::axis(const std::string& prompt, const std::string& dflt) {
@@ -493,7 +537,9 @@ void Wizard::connections() {
     }
 }
 
-void Wizard::askFunc(int id) {
+void Wizard::askFunc(int id) { add(funcCard(id)); }
+
+Item Wizard::funcCard(int id) {
     std::string l = "FUNC " + str(id);
     std::string type = upper(field(l, "FUNC", 1));
     std::vector<std::string> v{str(id), type};
@@ -534,7 +580,7 @@ void Wizard::askFunc(int id) {
             v.push_back(x);
         }
     }
-    add(makeCard("FUNC", v));
+    return makeCard("FUNC", v);
 }
 
 void Wizard::functions() {
@@ -661,51 +707,55 @@ void Wizard::controller() {
             userBlock();
             continue;
         }
-        int id = newId(card, allBlockIds(context().spec));
-        std::string l = card + " " + str(id);
-        std::vector<std::string> v{str(id)};
-        if (card == "TF" || card == "ZTF") {
-            std::string nn = field(l, card, 1);
-            std::string nd = field(l, card, 2, 0, {}, false, [nn](const std::string& a) {
-                return toInt(a) >= toInt(nn) ? "" : "NDEN must be at least NNUM";
-            });
-            v.push_back(nn);
-            v.push_back(nd);
-            v.push_back(card == "ZTF" ? field(l, card, 3) : "");
-            v.resize(6);
-            std::vector<std::string> num = reals(l + ": numerator coefficients, highest power first", toInt(nn) + 1, "reals separated by blanks");
-            std::vector<std::string> den;
-            for (;;) {
-                den = reals(l + ": denominator coefficients, highest power first", toInt(nd) + 1, "the first must not be 0");
-                double lead = 0;
-                parseReal(den[0], lead);
-                if (lead != 0) break;
-                ui_.error("the leading denominator coefficient must not be 0");
-            }
-            v.insert(v.end(), num.begin(), num.end());
-            v.insert(v.end(), den.begin(), den.end());
-        } else if (card == "SS") {
-            for (int i = 1; i < 5; ++i) v.push_back(field(l, "SS", i));
-            v.resize(6);
-            int nx = toInt(v[1]), nu = toInt(v[2]), ny = toInt(v[3]);
-            for (auto [m, r, c] : {std::tuple{"A", nx, nx}, {"B", nx, nu}, {"C", ny, nx}, {"D", ny, nu}}) {
-                if (r * c == 0) continue;
-                std::vector<std::string> x = reals(fmt::format("{}: matrix {} ({}x{}), row by row", l, m, r, c), r * c, "reals separated by blanks");
-                v.insert(v.end(), x.begin(), x.end());
-            }
-        } else if (card == "LIMIT") {
-            std::string lo = field(l, "LIMIT", 1, 0, {}, true);
-            std::string hi = field(l, "LIMIT", 2, 0, {}, true, [lo](const std::string& a) {
-                double a1 = 0, b1 = 0;
-                parseReal(lo, a1);
-                parseReal(a, b1);
-                return b1 > a1 ? "" : "UPPER must be greater than LOWER";
-            });
-            v.push_back(lo);
-            v.push_back(hi);
-        }
-        add(makeCard(card, v));
+        add(blockCard(card, newId(card, allBlockIds(context().spec))));
     }
+}
+
+// A TF, ZTF, SS, SUM or LIMIT block: its sizes, then as many coefficients as they call for.
+Item Wizard::blockCard(const std::string& card, int id) {
+    std::string l = card + " " + str(id);
+    std::vector<std::string> v{str(id)};
+    if (card == "TF" || card == "ZTF") {
+        std::string nn = field(l, card, 1);
+        std::string nd = field(l, card, 2, 0, {}, false, [nn](const std::string& a) {
+            return toInt(a) >= toInt(nn) ? "" : "NDEN must be at least NNUM";
+        });
+        v.push_back(nn);
+        v.push_back(nd);
+        v.push_back(card == "ZTF" ? field(l, card, 3) : "");
+        v.resize(6);
+        std::vector<std::string> num = reals(l + ": numerator coefficients, highest power first", toInt(nn) + 1, "reals separated by blanks");
+        std::vector<std::string> den;
+        for (;;) {
+            den = reals(l + ": denominator coefficients, highest power first", toInt(nd) + 1, "the first must not be 0");
+            double lead = 0;
+            parseReal(den[0], lead);
+            if (lead != 0) break;
+            ui_.error("the leading denominator coefficient must not be 0");
+        }
+        v.insert(v.end(), num.begin(), num.end());
+        v.insert(v.end(), den.begin(), den.end());
+    } else if (card == "SS") {
+        for (int i = 1; i < 5; ++i) v.push_back(field(l, "SS", i));
+        v.resize(6);
+        int nx = toInt(v[1]), nu = toInt(v[2]), ny = toInt(v[3]);
+        for (auto [m, r, c] : {std::tuple{"A", nx, nx}, {"B", nx, nu}, {"C", ny, nx}, {"D", ny, nu}}) {
+            if (r * c == 0) continue;
+            std::vector<std::string> x = reals(fmt::format("{}: matrix {} ({}x{}), row by row", l, m, r, c), r * c, "reals separated by blanks");
+            v.insert(v.end(), x.begin(), x.end());
+        }
+    } else if (card == "LIMIT") {
+        std::string lo = field(l, "LIMIT", 1, 0, {}, true);
+        std::string hi = field(l, "LIMIT", 2, 0, {}, true, [lo](const std::string& a) {
+            double a1 = 0, b1 = 0;
+            parseReal(lo, a1);
+            parseReal(a, b1);
+            return b1 > a1 ? "" : "UPPER must be greater than LOWER";
+        });
+        v.push_back(lo);
+        v.push_back(hi);
+    }
+    return makeCard(card, v);
 }
 
 // A USER block (deck.md §6): USER, optional USERPAR and the USERLIB card,
@@ -808,25 +858,35 @@ void Wizard::run_() {
     add(makeCard("TIME", {t0, tf, dt}));
 }
 
+// Output names, checked against the model; at most `max` (0: any number).
+std::vector<std::string> Wizard::askOutputNames(size_t max) {
+    auto spec = std::make_shared<ModelSpec>(context().spec);
+    Question q{max ? fmt::format("OUTPUT: up to {} names to print, separated by blanks", max)
+                   : "OUTPUT: names to print, separated by blanks (empty line: done)",
+               "H<k>.Q<i>, H<k>.U<i>, B<k>.X, N<k>.<n>.X, S<id>, F<id>, A<id>, ENERGY, WORK, HX, PX ...; "
+               "without OUTPUT cards every coordinate and rate is printed", "", {},
+               [spec, max](const std::string& a) -> std::string {
+                   std::istringstream in(a);
+                   size_t n = 0;
+                   for (std::string w; in >> w; ++n) {
+                       std::optional<OutputName> o = parseOutputName(w);
+                       if (!o || w.size() > 12) return fmt::format("\"{}\" is no output name", w);
+                       std::string why = outputNameProblem(*spec, *o);
+                       if (!why.empty()) return fmt::format("{}: {}", w, why);
+                   }
+                   if (max && n == 0) return "at least one name is required";
+                   if (max && n > max) return fmt::format("one OUTPUT card holds at most {} names, got {}: add another card for the rest", max, n);
+                   return "";
+               }, max ? "" : "done"};
+    std::istringstream in(ask(ui_, q));
+    std::vector<std::string> names;
+    for (std::string w; in >> w;) names.push_back(upper(w));
+    return names;
+}
+
 void Wizard::outputs() {
     for (;;) {
-        auto spec = std::make_shared<ModelSpec>(context().spec);
-        Question q{"OUTPUT: names to print, separated by blanks (empty line: done)",
-                   "H<k>.Q<i>, H<k>.U<i>, B<k>.X, N<k>.<n>.X, S<id>, F<id>, A<id>, ENERGY, WORK, HX, PX ...; "
-                   "without OUTPUT cards every coordinate and rate is printed", "", {},
-                   [spec](const std::string& a) -> std::string {
-                       std::istringstream in(a);
-                       for (std::string w; in >> w;) {
-                           std::optional<OutputName> o = parseOutputName(w);
-                           if (!o || w.size() > 12) return fmt::format("\"{}\" is no output name", w);
-                           std::string why = outputNameProblem(*spec, *o);
-                           if (!why.empty()) return fmt::format("{}: {}", w, why);
-                       }
-                       return "";
-                   }, "done"};
-        std::istringstream in(ask(ui_, q));
-        std::vector<std::string> names;
-        for (std::string w; in >> w;) names.push_back(upper(w));
+        std::vector<std::string> names = askOutputNames(0);
         if (names.empty()) return;
         for (size_t i = 0; i < names.size(); i += 6)
             add(makeCard("OUTPUT", std::vector<std::string>(names.begin() + i, names.begin() + std::min(names.size(), i + 6))));

@@ -34,6 +34,13 @@ public:
 
     // One function generator (also used inline by prescribed motion).
     void askFunc(int id);
+    Item funcCard(int id);
+    // A TF, ZTF, SS, SUM or LIMIT block card, its coefficients counted from its sizes.
+    Item blockCard(const std::string& card, int id);
+    // A new card of repeated fields (OUTPUT, FUNC, TF, ZTF, SS, USERPAR).
+    Item newRepeatedCard(const std::string& name);
+    // Output names checked against the model, at most `max` of them (0: any).
+    std::vector<std::string> askOutputNames(size_t max);
 
     // The cards added or replaced since the last check (Document::unit()):
     // validates the whole model and shows at once the problems located at

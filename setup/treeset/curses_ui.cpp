@@ -961,7 +961,7 @@ struct Screen {
 
 }  // namespace
 
-int cursesMode(const std::string& path) {
+int cursesMode(const std::string& path, RecoverMode mode) {
     {
         std::error_code ec;
         if (fs::exists(path, ec)) {
@@ -974,6 +974,7 @@ int cursesMode(const std::string& path) {
             }
         }
     }
+    removeStaleRunCopies(path);
     Journal journal(path);
     // A run still going when treeset ends is stopped (and its copy removed).
     struct StopRun { ~StopRun() { gRun.reset(); } } stopRun;
@@ -981,6 +982,7 @@ int cursesMode(const std::string& path) {
     CursesAsker ui;
     std::vector<std::string> replay;
     bool recoveryAsked = false;
+    size_t held = 0;       // answers of `replay` the journal holds already
     bool opened = false;   // the open review was shown
     std::string notice;
     for (;;) {
@@ -994,26 +996,23 @@ int cursesMode(const std::string& path) {
         try {
             if (!recoveryAsked) {
                 recoveryAsked = true;
-                if (journal.recoverable()) {
-                    std::vector<std::string> lines = journal.lines();
-                    bool yes = false;
-                    try {
-                        yes = askYesNo(ui, journal.path() + " holds " + std::to_string(lines.size()) +
-                                               " answers of an unfinished session; recover them?", true,
-                                       "yes: replay them and go on where the session stopped; no: start afresh");
-                    } catch (const GoBack&) {
-                        yes = false;   // Esc: start afresh
-                    }
-                    journal.clear();
-                    if (yes) {
-                        replay = lines;
-                        continue;
-                    }
+                std::string note;
+                try {
+                    replay = recoverJournal(ui, journal, mode, note);
+                } catch (const GoBack&) {
+                    replay = recoverJournal(ui, journal, RecoverMode::Fresh, note);   // Esc: start afresh
                 }
-                journal.clear();
+                journal.armCrashMarker();
+                if (!replay.empty()) {
+                    held = replay.size();
+                    notice = note;
+                    continue;
+                }
+                if (!note.empty()) ui.say(note);
             }
-            JournalAsker journalled(ui, journal);
-            Session session(doc, journalled, &journal);
+            JournalAsker journalled(ui, journal, std::exchange(held, 0));
+            JournalNotice noticed(journalled, journal);
+            Session session(doc, noticed, &journal);
             // The deck as opened: its problems first (once, not again after Esc).
             if (!fresh && !opened) ui.openReview();
             opened = true;
@@ -1028,7 +1027,8 @@ int cursesMode(const std::string& path) {
         } catch (const GoBack&) {
             replay = journal.lines();
             if (!replay.empty()) replay.pop_back();
-            journal.clear();
+            journal.reset(replay);
+            held = replay.size();
         } catch (const QuitNow&) {
             journal.clear();
             return 0;

@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include "core/document.hpp"
 #include "core/question.hpp"
+#include "core/runner.hpp"
 #include "core/session.hpp"
 
 namespace fs = std::filesystem;
@@ -34,22 +35,9 @@ private:
     bool echo_ = !isatty(STDIN_FILENO);   // a transcript when the answers come from a file
 };
 
-// Offers to replay a journal left by a killed session; the lines to replay.
-std::vector<std::string> recovery(Asker& ui, Journal& journal) {
-    if (!journal.recoverable()) {
-        journal.clear();
-        return {};
-    }
-    std::vector<std::string> lines = journal.lines();
-    bool yes = askYesNo(ui, journal.path() + " holds " + std::to_string(lines.size()) +
-                                " answers of an unfinished session; recover them?", true);
-    journal.clear();
-    return yes ? lines : std::vector<std::string>{};
-}
-
 }  // namespace
 
-int plainMode(const std::string& path) {
+int plainMode(const std::string& path, RecoverMode mode) {
     PlainAsker plain;
     Document doc(path);
     std::error_code ec;
@@ -62,12 +50,19 @@ int plainMode(const std::string& path) {
             return 2;
         }
     }
+    removeStaleRunCopies(path);
     Journal journal(path);
     try {
-        std::vector<std::string> replay = recovery(plain, journal);
+        // On a terminal the question is asked; on a pipe only --recover or --fresh decide.
+        if (mode == RecoverMode::Ask && !isatty(STDIN_FILENO)) mode = RecoverMode::Keep;
+        std::string note;
+        std::vector<std::string> replay = recoverJournal(plain, journal, mode, note);
+        if (!note.empty()) std::cerr << "treeset: " << note << "\n";
+        journal.armCrashMarker();
         ReplayAsker replayer(plain, replay);
-        JournalAsker ui(replayer, journal);
-        Session session(doc, ui, &journal);
+        JournalAsker ui(replayer, journal, replay.size());
+        JournalNotice notice(ui, journal);
+        Session session(doc, notice, &journal);
         if (!fresh) session.openCheck();
         Outcome o = fresh ? session.guided() : session.menu();
         if (o == Outcome::Quit && doc.modified()) std::cout << "quit without saving\n";
@@ -78,8 +73,11 @@ int plainMode(const std::string& path) {
             journal.clear();
             return 0;
         }
-        std::cerr << "treeset: end of input before the save step: " << path << " not saved; answers kept in "
-                  << journal.path() << " (run treeset again to recover them)\n";
+        std::cerr << "treeset: end of input before the save step: " << path << " not saved; ";
+        if (journal.disabled() || !journal.ok())
+            std::cerr << "this session's answers were not journalled (give them again)\n";
+        else
+            std::cerr << "answers kept in " << journal.path() << " (run treeset --recover to replay them)\n";
         return 1;
     }
 }

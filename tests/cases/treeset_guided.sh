@@ -59,7 +59,7 @@ check treeset_beam_normal_form "cmp -s flexbeam.rewrite flexbeam.dat" "treeset -
 head -n 11 "$SRC/flexbeam.answers" | "$BIN/treeset" --plain cut.dat > cut.log 2> cut.err
 rc=$?
 check treeset_beam_cut_journal "[ $rc -eq 1 ] && [ ! -e cut.dat ] && [ \$(wc -l < cut.dat.journal) -eq 11 ]" "exit $rc, journal $(wc -l < cut.dat.journal 2>/dev/null)"
-{ echo yes; tail -n +12 "$SRC/flexbeam.answers"; } | "$BIN/treeset" --plain cut.dat > cut2.log 2>&1
+tail -n +12 "$SRC/flexbeam.answers" | "$BIN/treeset" --plain --recover cut.dat > cut2.log 2>&1
 rc=$?
 check treeset_beam_recovered "[ $rc -eq 0 ] && cmp -s cut.dat flexbeam.dat && [ ! -e cut.dat.journal ]" "exit $rc: $(diff cut.dat flexbeam.dat 2>&1 | head -4)"
 

@@ -44,7 +44,7 @@ rc=$?
 check treeset_eof_exit "[ $rc -eq 1 ] && grep -q 'not saved' eof.err" "exit $rc: $(cat eof.err)"
 check treeset_eof_no_deck "[ ! -e eof.dat ]" "deck written although the save step was not reached"
 check treeset_eof_journal "[ \$(wc -l < eof.dat.journal) -eq $half ]" "journal does not hold the $half answers"
-{ echo yes; tail -n +$((half + 1)) "$SRC/chain.answers"; } | "$BIN/treeset" --plain eof.dat > eof2.log 2>&1
+tail -n +$((half + 1)) "$SRC/chain.answers" | "$BIN/treeset" --plain --recover eof.dat > eof2.log 2>&1
 rc=$?
 check treeset_eof_recovered "[ $rc -eq 0 ] && cmp -s eof.dat '$SRC/chain.expected'" "exit $rc: $(diff eof.dat "$SRC/chain.expected" 2>&1 | head -4)"
 
@@ -61,9 +61,10 @@ done
 { kill -KILL "$pid"; wait "$pid"; } 2>/dev/null
 exec 3>&-
 check treeset_killed_journal "[ ! -e killed.dat ] && [ \$(wc -l < killed.dat.journal) -eq $half ]" "journal not flushed line by line"
-{ echo yes; tail -n +$((half + 1)) "$SRC/chain.answers"; } | "$BIN/treeset" --plain killed.dat > killed2.log 2>&1
+tail -n +$((half + 1)) "$SRC/chain.answers" | "$BIN/treeset" --plain --recover killed.dat > killed2.log 2> killed2.err
 rc=$?
-check treeset_killed_offer "grep -q 'recover them?' killed2.log" "recovery was not offered"
+check treeset_killed_offer "grep -q 'killed.dat.journal holds $half answers of an unfinished session; replaying them' killed2.err" \
+    "the replay was not announced: $(cat killed2.err)"
 check treeset_killed_recovered "[ $rc -eq 0 ] && cmp -s killed.dat '$SRC/chain.expected'" \
     "exit $rc: $(diff killed.dat "$SRC/chain.expected" 2>&1 | head -4)"
 check treeset_killed_journal_removed "[ ! -e killed.dat.journal ]" "journal left after the save"
@@ -94,6 +95,6 @@ cp pendulum.dat quit.dat
 printf '%s\n' "delete 7" quit no | "$BIN/treeset" --plain quit.dat > quit.log 2>&1
 rc=$?
 check treeset_quit_asks "[ $rc -eq 1 ] && grep -q 'Discard the unsaved changes?' quit.log && cmp -s quit.dat '$SRC/pendulum.expected'" "exit $rc"
-printf '%s\n' "no" "delete 7" quit yes | "$BIN/treeset" --plain quit.dat > quit2.log 2>&1
+printf '%s\n' "delete 7" quit yes | "$BIN/treeset" --plain --fresh quit.dat > quit2.log 2>&1
 rc=$?
 check treeset_quit_discard "[ $rc -eq 0 ] && cmp -s quit.dat '$SRC/pendulum.expected' && [ ! -e quit.dat.journal ]" "exit $rc"
