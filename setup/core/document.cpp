@@ -1,4 +1,5 @@
 #include "core/document.hpp"
+#include "util/files.hpp"
 #include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
@@ -85,6 +86,7 @@ bool Document::load(Diagnostics& diags) {
         }
     }
     modified_ = false;
+    hadFile_ = readFile(path_, diskText_);
     return !diags.hasErrors();
 }
 

@@ -43,6 +43,10 @@ public:
     const std::vector<Item>& items() const { return items_; }
     bool modified() const { return modified_; }
     void markSaved() { modified_ = false; }
+    // What the file held when it was loaded or last saved ("" and false: no file then).
+    const std::string& diskText() const { return diskText_; }
+    bool hadFile() const { return hadFile_; }
+    void markSaved(std::string written) { modified_ = false; diskText_ = std::move(written); hadFile_ = true; }
 
     // Inserts a card at the end of its section (after the last card of this
     // or an earlier section); returns its index.
@@ -84,6 +88,8 @@ private:
     std::string path_;
     std::vector<Item> items_;
     bool modified_ = false;
+    std::string diskText_;
+    bool hadFile_ = false;
     std::vector<int> unit_;
     void shifted(int at, int by);   // unit_ indexes after an insert (+1) or erase (-1) at `at`
 };

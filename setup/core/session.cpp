@@ -215,16 +215,11 @@ std::string ReplayAsker::line(const Question& q) {
     return l;
 }
 
-namespace {
-
-bool writeFile(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    return static_cast<bool>(out);
+bool changedOnDisk(const Document& doc) {
+    std::string now;
+    bool exists = readFile(doc.path(), now);
+    return exists != doc.hadFile() || (exists && now != doc.diskText());
 }
-
-}  // namespace
 
 bool saveDeck(Document& doc, std::string& why) {
     Diagnostics d;
@@ -237,28 +232,32 @@ bool saveDeck(Document& doc, std::string& why) {
             why = "the deck includes itself";
             return false;
         }
-    std::string text = writeDeck(*deck);
-    fs::path tmp = target.parent_path() / (".#" + target.filename().string() + "." + std::to_string(getpid()) + ".tmp");
-    if (!writeFile(tmp, text)) {
-        why = "cannot write " + tmp.string();
-        fs::remove(tmp, ec);
+    const bool exists = fs::exists(target, ec);
+    // No write bit counts as read-only even for root, whom access() lets write anything.
+    const bool noWriteBit = exists && (fs::status(target, ec).permissions() &
+                                       (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) == fs::perms::none;
+    if (exists && (noWriteBit || ::access(target.c_str(), W_OK) != 0)) {
+        why = fmt::format("{} is read-only: nothing was written and its mode is kept; make it writable (chmod u+w {}) "
+                          "and save again, or copy your changes elsewhere", doc.path(), doc.path());
         return false;
     }
-    if (fs::exists(target, ec)) {
+    const fs::perms mode = exists ? fs::status(target, ec).permissions() : fs::perms::unknown;
+    std::string text = writeDeck(*deck);
+    if (exists) {
         fs::copy_file(target, target.string() + ".bak", fs::copy_options::overwrite_existing, ec);
         if (ec) {
-            why = "cannot keep the previous version as .bak: " + ec.message();
-            fs::remove(tmp, ec);
+            why = "cannot keep the previous version as .bak: " + ec.message() + "; nothing was written";
             return false;
         }
     }
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        why = ec.message();
-        fs::remove(tmp, ec);
+    std::string failed = writeFileAtomic(target.string(), text);
+    if (!failed.empty()) {
+        why = failed + " (is the folder writable?); nothing was written";
         return false;
     }
-    doc.markSaved();
+    // The new file keeps the old one's permissions.
+    if (mode != fs::perms::unknown) fs::permissions(target, mode, fs::perm_options::replace, ec);
+    doc.markSaved(text);
     return true;
 }
 
@@ -325,6 +324,14 @@ bool Session::review() {
 
 bool Session::save() {
     std::string why;
+    if (changedOnDisk(doc_) &&
+        !askYesNo(ui_, fmt::format("{} was changed on disk since treeset read it (by another program?): overwrite it? "
+                                   "(the version on disk is kept as {}.bak)", doc_.path(), doc_.path()),
+                  false, "no: nothing is written and your changes stay here (compare the file, then save again or "
+                         "quit); yes: your version is saved, the one on disk kept as .bak")) {
+        ui_.error(fmt::format("not saved: {} was changed on disk; your changes are kept in this session", doc_.path()));
+        return false;
+    }
     if (!saveDeck(doc_, why)) {
         ui_.error(fmt::format("cannot save {}: {}", doc_.path(), why));
         return false;

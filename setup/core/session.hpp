@@ -109,7 +109,11 @@ private:
 // Writes the document to a temporary file next to it and renames it over the
 // deck, keeping the previous version as NAME.bak. Refuses to overwrite a file
 // the deck includes. false and `why` on failure (the deck is then unchanged).
+// Refuses a read-only deck (its mode is kept); the new file keeps the old one's mode.
 bool saveDeck(Document& doc, std::string& why);
+
+// The file on disk is not what treeset loaded or last saved (changed by another program).
+bool changedOnDisk(const Document& doc);
 
 // Every diagnostic of the whole model (buildSpec + validate), one per line.
 std::vector<std::string> problems(const Document& doc, int* errors = nullptr);
