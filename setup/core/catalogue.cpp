@@ -257,6 +257,50 @@ const std::vector<Section>& sections() {
     return all;
 }
 
+std::string choiceMeaning(std::string_view card, std::string_view field, std::string_view choice) {
+    struct Entry { const char *card, *field, *choice, *meaning; };
+    static const Entry table[] = {
+        {"BODY", "TYPE", "RIGID", "a rigid body: MASS, centre of mass and inertia on the card"},
+        {"BODY", "TYPE", "FLEX", "a flexible body: assumed modes from NODE, MODE and SHAPE cards (a beam, or treeflx)"},
+        {"HINGE", "TYPE", "GIMBAL", "0 to 3 rotations about HROT axes, the angles as coordinates (gimbal lock possible)"},
+        {"HINGE", "TYPE", "SPHERE", "3 rotations, Euler parameters as coordinates: any attitude, no gimbal lock"},
+        {"HPRESC", "MODE", "POS", "the function is the coordinate (its rate and acceleration follow)"},
+        {"HPRESC", "MODE", "RATE", "the function is the rate; the coordinate starts at HINIT Q0"},
+        {"FUNC", "TYPE", "CONST", "VALUE for all t"},
+        {"FUNC", "TYPE", "STEP", "0 before T0, AMP after"},
+        {"FUNC", "TYPE", "RAMP", "SLOPE*(t - T0) from T0"},
+        {"FUNC", "TYPE", "SINE", "AMP*sin(2 pi FREQ (t - T0) + PHASE) from T0"},
+        {"FUNC", "TYPE", "PULSE", "AMP on [T0, T0 + WIDTH), 0 elsewhere"},
+        {"FUNC", "TYPE", "CYCLOID", "smooth rise from 0 at T0 to AMP at T0 + DURATION"},
+        {"FUNC", "TYPE", "TABLE", "points (t, v): a natural cubic spline through them, linear for 2 points"},
+        {"SENSOR", "TYPE", "RGYRO", "rate gyro: inertial angular velocity of the node along the axis (rad/s)"},
+        {"SENSOR", "TYPE", "IGYRO", "integrated rate: time integral of the rate, 0 at T0 (rad); the attitude angle of a "
+                                    "SPHERE hinge, which has no angle coordinate"},
+        {"SENSOR", "TYPE", "ACCEL", "accelerometer: specific force of the node along the axis (m/s^2)"},
+        {"SENSOR", "TYPE", "POS", "position of the node relative to node RNODE of RBODY, along the axis (m)"},
+        {"SENSOR", "TYPE", "VEL", "rate of the POS measurement (m/s)"},
+        {"SENSOR", "TYPE", "TACH", "tachometer: rate of one DOF of a hinge (rad/s or m/s)"},
+        {"SENSOR", "TYPE", "POT", "potentiometer: coordinate of one DOF of a hinge (rad or m); not a SPHERE rotation"},
+        {"ACTUATOR", "TYPE", "JET", "reaction jet: force along the axis at the node (N)"},
+        {"ACTUATOR", "TYPE", "HYDR", "hydraulic cylinder: equal and opposite forces on two nodes, along the line between them (N)"},
+        {"ACTUATOR", "TYPE", "WHEEL", "momentum wheel at the node, spin axis along the axis; PARAM its spin inertia (N*m)"},
+        {"ACTUATOR", "TYPE", "TMOTOR", "torque motor on one DOF of a hinge, inside the hinge (N*m or N)"},
+        {"INTEG", "METHOD", "RK4", "classic Runge-Kutta, fixed STEP"},
+        {"INTEG", "METHOD", "RKF45", "Runge-Kutta-Fehlberg 4(5), adaptive step"},
+        {"INTEG", "METHOD", "RK8PD", "Runge-Kutta Prince-Dormand 8(9), adaptive step (the default)"},
+        {"INTEG", "METHOD", "MSBDF", "multistep BDF for stiff models, adaptive step"},
+        {"LINEAR", "MODE", "OPEN", "the plant: inputs the actuator commands, outputs the sensors"},
+        {"LINEAR", "MODE", "CLOSED", "the loop closed by the continuous controller: inputs disturbances at the commands"},
+        {"SLAG", "START", "ZERO", "the filter starts at 0"},
+        {"SLAG", "START", "SETTLED", "the filter starts at the measurement at T0 (not ACCEL)"},
+        {"GEOMSTIF", "STATE", "ON", "the GSTIFF cards act"},
+        {"GEOMSTIF", "STATE", "OFF", "the conventional modal model; the GSTIFF cards are kept"},
+    };
+    for (const Entry& e : table)
+        if (card == e.card && field == e.field && choice == e.choice) return e.meaning;
+    return "";
+}
+
 std::string helpLine(const FieldInfo& f) {
     std::string s = fmt::format("{}: {}", f.name, f.meaning);
     if (f.unit[0]) s += fmt::format(" ({})", f.unit);

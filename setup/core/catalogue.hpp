@@ -56,6 +56,10 @@ const char* sectionName(Section s);
 // Every section in the order of the guided setup.
 const std::vector<Section>& sections();
 
+// One line saying what choice `choice` of a keyword field means (deck
+// reference manual/deck-reference.md, ../shared/spec/deck.md); "" when none.
+std::string choiceMeaning(std::string_view card, std::string_view field, std::string_view choice);
+
 // One help line for a field: "MASS: mass of the body (kg); default: required; range >= 0".
 std::string helpLine(const FieldInfo& f);
 

@@ -21,11 +21,18 @@ std::string upper(std::string s) {
     return s;
 }
 
+std::string choiceLine(const Question& q, size_t i) {
+    if (i >= q.choices.size() || i >= q.choiceHelp.size() || q.choiceHelp[i].empty()) return "";
+    return q.choices[i] + ": " + q.choiceHelp[i];
+}
+
 std::string ask(Asker& ui, const Question& q) {
     for (;;) {
         std::string a = trim(ui.line(q));
         if (a == "?") {
             ui.say(q.help.empty() ? "no help for this question" : q.help);
+            for (size_t i = 0; i < q.choices.size(); ++i)
+                if (std::string l = choiceLine(q, i); !l.empty()) ui.say("  " + l);
             continue;
         }
         if (a.empty()) a = q.dflt;

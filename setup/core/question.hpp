@@ -25,6 +25,7 @@ struct Question {
     Validator check;                    // "" = good, else the error message
     std::string shown{};                // the default as shown ("0" for a blank field); "" = dflt
     Validator warn{};                   // "" = no warning, else shown but the answer is kept
+    std::vector<std::string> choiceHelp{};   // one line per choice, what it means ("" = none)
     const std::string& display() const { return shown.empty() ? dflt : shown; }
 };
 
@@ -46,9 +47,13 @@ public:
 };
 
 // Asks until the answer is valid; returns it trimmed, the default for "".
+// "?" shows the help line and then each choice with its meaning.
 std::string ask(Asker& ui, const Question& q);
 bool askYesNo(Asker& ui, const std::string& prompt, bool dflt, const std::string& help = "");
 int askCount(Asker& ui, const std::string& prompt, int dflt, int lo, int hi, const std::string& help = "");
+
+// "RGYRO: rate gyro ..." for choice i of q, "" when it has no meaning given.
+std::string choiceLine(const Question& q, size_t i);
 
 std::string trim(const std::string& s);
 std::string upper(std::string s);

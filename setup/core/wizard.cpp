@@ -65,7 +65,35 @@ const std::vector<Param>& funcParams(const std::string& type) {
     return table.back().second;
 }
 
+// An axis as the user gives it: x, -y, ... or (ax, ay, az).
+std::string axisName(const Vec3& a) {
+    for (int k = 0; k < 3; ++k) {
+        bool alone = a[(k + 1) % 3] == 0 && a[(k + 2) % 3] == 0 && a[k] != 0;
+        if (alone) return std::string(a[k] < 0 ? "-" : "") + "xyz"[k];
+    }
+    return fmt::format("({}, {}, {})", formatReal(a[0]), formatReal(a[1]), formatReal(a[2]));
+}
+
 }  // namespace
+
+// What DOF `dof` of hinge `hinge` is (deck.md §3: rotations first, then translations).
+std::string dofMeaning(const ModelSpec& spec, int hinge, int dof) {
+    const HingeSpec* h = findHinge(spec, hinge);
+    if (!h || dof < 1) return "";
+    const int nrot = hingeNRot(spec, *h);
+    if (dof <= nrot) {
+        if (h->type == HingeType::Sphere)
+            return fmt::format("SPHERE rotation, rate about the body's {} axis (no angle: Euler parameters)", "xyz"[dof - 1]);
+        int k = 0;
+        for (const AxisSpec& a : spec.hrot)
+            if (a.hinge == hinge && ++k == dof) return "rotation about " + axisName(a.axis);
+        return "";
+    }
+    int k = nrot;
+    for (const AxisSpec& a : spec.htran)
+        if (a.hinge == hinge && ++k == dof) return "translation along " + axisName(a.axis);
+    return "";
+}
 
 Question Wizard::fieldQuestion(const std::string& label, const std::string& card, int i, int owner,
                                std::optional<std::string> dflt, bool required) const {
@@ -79,6 +107,13 @@ Question Wizard::fieldQuestion(const std::string& label, const std::string& card
     q.dflt = dflt.value_or("");
     q.shown = dflt ? "" : (req ? "" : f.dflt);
     q.choices = f.choices;
+    for (const std::string& c : f.choices) q.choiceHelp.push_back(choiceMeaning(card, f.name, c));
+    // A hinge's DOFs: each named by its axis.
+    if (f.kind == Kind::Ref && f.ref == Ref::Dof && owner > 0)
+        for (int d = 1; d <= ctx->dofCount(owner); ++d) {
+            q.choices.push_back(str(d));
+            q.choiceHelp.push_back(dofMeaning(ctx->spec, owner, d));
+        }
     std::string what = fmt::format("{} {}", label, f.name);
     q.check = [ctx, f, owner, req, what](const std::string& a) -> std::string {
         if (a.empty()) return req ? what + " is required" : "";
@@ -145,6 +180,31 @@ bool layoutBlank(const std::string& name, int i) {
     return false;
 }
 
+// Field i is one the card's TYPE (field 1, answered as v[1]) does not use
+// (deck.md §3, §5: "Which fields each type uses"): left blank, not asked.
+bool unusedByType(const std::string& name, const std::vector<std::string>& v, int i) {
+    if (v.size() < 2 || i < 2) return false;
+    const std::string type = upper(v[1]);
+    if (name == "BODY") return type == "FLEX";
+    const bool hingeDof = type == "TACH" || type == "POT" || type == "TMOTOR";
+    if (name == "SENSOR") {
+        if (i == 4 || i == 5) return type != "POS" && type != "VEL";
+        return hingeDof && i >= 6 && i <= 8;
+    }
+    if (name == "ACTUATOR") {
+        if (i == 4 || i == 5) return type != "HYDR";
+        if (i >= 6 && i <= 8) return hingeDof || type == "HYDR";
+        if (i == 11) return type != "HYDR" && type != "WHEEL";
+    }
+    if (name == "FUNC" && i < 6) return type == "TABLE" || i >= 2 + static_cast<int>(funcParams(type).size());
+    return false;
+}
+
+// Field i must be given for the card's TYPE (deck.md §1 Defaults: MASS and IXX-IZZ of a RIGID body).
+bool requiredByType(const std::string& name, const std::vector<std::string>& v, int i) {
+    return name == "BODY" && v.size() >= 2 && upper(v[1]) == "RIGID" && (i == 2 || (i >= 6 && i <= 8));
+}
+
 // The label of field i: the card name and its key fields answered so far
 // (fieldInfo, not fields[k]: a card of repeated fields has no fixed ones).
 std::string fieldLabel(const std::string& name, const CardInfo& info, const std::vector<std::string>& v, int i) {
@@ -175,11 +235,34 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
         const FieldInfo* f = fieldInfo(*info, i);
         const std::string oldValue = old && i < static_cast<int>(old->fields.size()) ? old->fields[i] : "";
         if (!f || std::string(f->name) == "6" || layoutBlank(name, i)) { v.push_back(oldValue); continue; }
+        if (unusedByType(name, v, i)) { v.push_back(""); continue; }
         std::string label = fieldLabel(name, *info, v, i);
+        // An axis as the guided setup asks it: x, -y ... or three numbers.
+        const FieldInfo* next = fieldInfo(*info, i + 2);
+        if (std::string(f->name) == "AX" && next && std::string(next->name) == "AZ") {
+            std::string was = old && i + 2 < static_cast<int>(old->fields.size())
+                                  ? fmt::format("{} {} {}", old->fields[i], old->fields[i + 1], old->fields[i + 2]) : "x";
+            std::vector<std::string> a = axis(label + ": axis", was);
+            v.insert(v.end(), a.begin(), a.end());
+            i += 2;
+            continue;
+        }
         int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
         std::optional<std::string> d;
         if (old) d = oldValue;
-        Question q = fieldQuestion(label, name, i, owner, d, false);
+        Question q = fieldQuestion(label, name, i, owner, d, requiredByType(name, v, i));
+        // TACH, POT, TMOTOR: BODY is a hinge and NODE one of its DOFs, asked as the guided setup asks them.
+        const bool onHinge = (name == "SENSOR" || name == "ACTUATOR") && v.size() >= 2 &&
+                             (upper(v[1]) == "TACH" || upper(v[1]) == "POT" || upper(v[1]) == "TMOTOR");
+        if (onHinge && i == 2) {
+            q = fieldQuestion(label, "HINGE", 0, 0, d);
+            q.prompt = label + (name == "SENSOR" ? " BODY: the hinge whose DOF is measured" : " BODY: the hinge whose DOF is driven");
+        } else if (onHinge && i == 3) {
+            q = fieldQuestion(label, "HSPRING", 1, toInt(v[2]), d);
+            q.prompt = fmt::format("{} NODE: the DOF of hinge {}", label, v[2]);
+        }
+        // A hinge's DOF measured or driven: the simulation's checks (POT on a SPHERE rotation).
+        if ((name == "SENSOR" || name == "ACTUATOR") && i == 3) alsoCheck(q, simCheck(name, v, i, {}, old ? index : -1));
         if (info->extension) {
             // The simulation's checks on the card: the answers so far, the old values after.
             std::vector<std::string> rest;
@@ -455,7 +538,7 @@ void Wizard::hingeDofs(int body, bool sphere, int nrot, int ntran) {
     auto rotOfSphere = [&](int dof) { return sphere && dof <= nrot; };
     if (askYesNo(ui_, label + ": springs or dampers on its DOFs (HSPRING)?", false)) {
         for (int d = 1; d <= n; ++d) {
-            if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HSPRING {} {}: spring on DOF {}?", body, d, d), true)) continue;
+            if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HSPRING {} {}: spring on DOF {} ({})?", body, d, d, dofMeaning(context().spec, body, d)), true)) continue;
             std::vector<std::string> v{str(body), str(d)};
             for (int i = 2; i < 5; ++i) v.push_back(field(fmt::format("HSPRING {} {}", body, d), "HSPRING", i));
             add(makeCard("HSPRING", v));
@@ -465,6 +548,7 @@ void Wizard::hingeDofs(int body, bool sphere, int nrot, int ntran) {
     if (askYesNo(ui_, label + ": initial conditions other than zero (HINIT)?", false)) {
         for (int d = 1; d <= n; ++d) {
             std::string l = fmt::format("HINIT {} {}", body, d);
+            ui_.say(fmt::format("{}: DOF {} is the {}", l, d, dofMeaning(context().spec, body, d)));
             std::string q0 = rotOfSphere(d) ? "" : field(l, "HINIT", 2);
             std::string u0 = field(l, "HINIT", 3);
             given[d] = {!q0.empty(), !u0.empty()};
@@ -473,7 +557,7 @@ void Wizard::hingeDofs(int body, bool sphere, int nrot, int ntran) {
     }
     if (!askYesNo(ui_, label + ": prescribed motion (HPRESC)?", false)) return;
     for (int d = 1; d <= n; ++d) {
-        if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HPRESC {} {}: prescribe DOF {}?", body, d, d), true)) continue;
+        if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HPRESC {} {}: prescribe DOF {} ({})?", body, d, d, dofMeaning(context().spec, body, d)), true)) continue;
         std::string l = fmt::format("HPRESC {} {}", body, d);
         auto g = given[d];
         std::string mode = field(l, "HPRESC", 2, 0, {}, false, [g](const std::string& a) -> std::string {
@@ -601,7 +685,10 @@ void Wizard::sensors() {
             Question h = fieldQuestion(l, "HINGE", 0);
             h.prompt = l + " BODY: the hinge whose DOF is measured";
             v[2] = ask(ui_, h);
-            v[3] = field(l + " NODE (the DOF)", "HSPRING", 1, toInt(v[2]));
+            Question dof = fieldQuestion(l, "HSPRING", 1, toInt(v[2]));
+            dof.prompt = fmt::format("{} NODE: the DOF of hinge {} measured", l, v[2]);
+            alsoCheck(dof, simCheck("SENSOR", {v[0], v[1], v[2]}, 3));   // POT: not a SPHERE rotation
+            v[3] = ask(ui_, dof);
         } else {
             v[2] = field(l, "SENSOR", 2, 0, {}, true);
             v[3] = field(l, "SENSOR", 3, toInt(v[2]), std::string("0"));
@@ -670,7 +757,9 @@ void Wizard::actuators() {
             Question h = fieldQuestion(l, "HINGE", 0);
             h.prompt = l + " BODY: the hinge whose DOF is driven";
             v[2] = ask(ui_, h);
-            v[3] = field(l + " NODE (the DOF)", "HSPRING", 1, toInt(v[2]));
+            Question dof = fieldQuestion(l, "HSPRING", 1, toInt(v[2]));
+            dof.prompt = fmt::format("{} NODE: the DOF of hinge {} driven", l, v[2]);
+            v[3] = ask(ui_, dof);
         } else {
             v[2] = field(l, "ACTUATOR", 2, 0, {}, true);
             v[3] = field(l, "ACTUATOR", 3, toInt(v[2]), std::string("0"));

@@ -14,6 +14,10 @@
 
 namespace tt::setup {
 
+// What DOF `dof` of hinge `hinge` is: "rotation about x", "translation along
+// (1, 1, 0)", "SPHERE rotation, rate about the body's y axis ..."; "" when none.
+std::string dofMeaning(const ModelSpec& spec, int hinge, int dof);
+
 class Wizard {
 public:
     Wizard(Document& doc, Asker& ui) : doc_(doc), ui_(ui) {}

@@ -120,14 +120,21 @@ void pollRun() {
 }
 
 int readKey() {
-    bool running = gRun && gRun->running();
-    timeout(running ? 250 : -1);
-    int ch = getch();
-    timeout(-1);
-    if (running) pollRun();
-    if (ch == ERR) return running ? kTick : readKey();
-    // KEY_RESIZE: ncurses has already resized stdscr; the caller redraws.
-    return ch;
+    for (;;) {
+        bool running = gRun && gRun->running();
+        timeout(running ? 250 : -1);
+        int ch = getch();
+        timeout(-1);
+        if (running) pollRun();
+        if (ch == ERR) {
+            if (running) return kTick;
+            continue;
+        }
+        // KEY_RESIZE: ncurses has already resized stdscr; the caller redraws.
+        // Other keys while the terminal is too small would act on a screen not shown: dropped.
+        if (ch != KEY_RESIZE && (COLS < kMinW || LINES < kMinH)) continue;
+        return ch;
+    }
 }
 
 // The run's state for the title bar: "run 42% 1.4s", "run: exit 0 (F3)".
@@ -592,7 +599,13 @@ private:
                 col += w + 1;
             }
         }
-        int need = static_cast<int>(block.size() + rows.size());
+        // What the chosen (or typed) choice means, under the choices.
+        std::string meaning;
+        for (size_t i = 0; i < q.choices.size() && meaning.empty(); ++i)
+            if (static_cast<int>(i) == sel || (sel < 0 && upper(trim(text)) == upper(q.choices[i]))) meaning = choiceLine(q, i);
+        std::vector<std::string> meaningLines = meaning.empty() ? std::vector<std::string>{} : wrap(meaning, width - 2);
+        if (meaningLines.size() > 2) meaningLines.resize(2);
+        int need = static_cast<int>(block.size() + rows.size() + meaningLines.size());
         int start = std::max(top, bottom - need + 1);
         int logRows = start - top - 1;
         int first = std::max(0, static_cast<int>(log_.size()) - logRows);
@@ -604,6 +617,8 @@ private:
             for (auto [i, col] : row) put(cr, col, (i == sel ? "[" : " ") + choices[i] + (i == sel ? "]" : " "), i == sel ? A_REVERSE : A_NORMAL);
             ++cr;
         }
+        for (const std::string& l : meaningLines)
+            if (cr <= bottom) put(cr++, 2, l);
         // The field: "> " then the text in an underlined box.
         int fr = start + fieldRow;
         int boxW = COLS - 4;

@@ -109,12 +109,14 @@ TEST_CASE("cards go to the end of their section; edit keeps the old values as de
     doc.add(makeCard("BODY", {"1", "RIGID", "1"}));
     doc.add(makeTextCard("TITLE", "t"));
     CHECK(doc.text() == "$ a comment\nTITLE   t\nBODY    1           RIGID       1.0\nTIME                1.0         0.1\n");
-    ScriptAsker ui{"", "", "2", "", "", "", "", "", "", "", "", ""};
+    // IXX, IYY, IZZ of a RIGID body are required (deck.md §1): the old card lacks them.
+    ScriptAsker ui{"", "", "2", "", "", "", "0.1", "0.1", "0.1", "", "", ""};
     Wizard w(doc, ui);
     Item edited = w.askCard("BODY", &doc.items()[2]);
     CHECK(ui.asked[2].display() == "1");
     doc.replace(2, edited);
-    CHECK(doc.text() == "$ a comment\nTITLE   t\nBODY    1           RIGID       2.0\nTIME                1.0         0.1\n");
+    CHECK(doc.text() == "$ a comment\nTITLE   t\nBODY    1           RIGID       2.0\n+       0.1         0.1         0.1\n"
+                        "TIME                1.0         0.1\n");
     doc.copy(2);
     doc.erase(2);
     CHECK(doc.cardCount("BODY") == 1);
