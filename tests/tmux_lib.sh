@@ -20,7 +20,8 @@ wait_for() {
     done
     return 1
 }
-# start DECK: treeset DECK in a fresh detached 100x30 tmux session "tt", run in $T.
+# start DECK: treeset DECK in a fresh detached tmux session "tt", run in $T;
+# 100x30 unless TT_W and TT_H say otherwise, TT_ENV (e.g. TERM=dumb) set for treeset.
 start() {
     # The old server must be gone before a new one takes the socket (a new
     # session started while it is still exiting dies with it): wait, retry.
@@ -28,7 +29,8 @@ start() {
     for _ in 1 2 3; do
         tm kill-server 2>/dev/null
         for _ in $(seq 40); do tm list-sessions > /dev/null 2>&1 || break; sleep 0.05; done
-        TERM=xterm tm new-session -d -s tt -x 100 -y 30 "cd '$T' && '$BIN/treeset' '$1'; echo treeset-exited; sleep 60" 2>/dev/null
+        TERM=xterm tm new-session -d -s tt -x "${TT_W:-100}" -y "${TT_H:-30}" \
+            "cd '$T' && ${TT_ENV:+env $TT_ENV} '$BIN/treeset' '$1'; echo treeset-exited; sleep 60" 2>/dev/null
         sleep 0.1
         tm has-session -t tt 2>/dev/null && return 0
     done

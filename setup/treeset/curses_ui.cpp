@@ -73,6 +73,36 @@ std::vector<std::string> wrap(const std::string& text, int width) {
     return out;
 }
 
+// One line wrapped to `width` keeping its layout: a line that fits is kept as
+// it is (tables stay aligned); a longer one breaks at blanks, its
+// continuation lines indented two more than the line itself.
+std::vector<std::string> wrapLine(const std::string& line, int width) {
+    if (width < 8 || static_cast<int>(line.size()) <= width) return {line};
+    size_t lead = std::min(line.find_first_not_of(' '), line.size());
+    std::string indent(std::min<size_t>(lead + 2, width / 2), ' ');
+    std::vector<std::string> out;
+    for (const std::string& l : wrap(line.substr(lead), width - static_cast<int>(indent.size())))
+        out.push_back((out.empty() ? std::string(lead, ' ') : indent) + l);
+    return out;
+}
+
+std::vector<std::string> wrapLines(const std::vector<std::string>& lines, int width) {
+    std::vector<std::string> out;
+    for (const std::string& l : lines) {
+        std::vector<std::string> w = wrapLine(l, width);
+        out.insert(out.end(), w.begin(), w.end());
+    }
+    return out;
+}
+
+// Shortens text to `width` by eliding its middle, so both ends stay readable.
+std::string elideMiddle(const std::string& text, int width) {
+    if (static_cast<int>(text.size()) <= width) return text;
+    if (width < 5) return text.substr(0, std::max(0, width));
+    int head = (width - 3) / 2, tail = width - 3 - head;
+    return text.substr(0, head) + "..." + text.substr(text.size() - tail);
+}
+
 void put(int row, int col, const std::string& text, attr_t attr = A_NORMAL, int width = -1) {
     if (row < 0 || row >= LINES) return;
     if (width < 0) width = COLS - col;
@@ -160,13 +190,27 @@ void drawFrame(const Frame& f) {
     erase();
     std::string right = runBadge() + f.screen + " ";
     std::string left = " treeset  " + f.title;
-    if (static_cast<int>(left.size() + right.size()) >= COLS) left.resize(std::max(0, COLS - static_cast<int>(right.size()) - 1));
+    // A long deck path loses its middle, not its end (the file name, [modified]).
+    if (static_cast<int>(left.size() + right.size()) >= COLS)
+        left = " treeset  " + elideMiddle(f.title, std::max(0, COLS - static_cast<int>(right.size()) - 12));
     std::string t = left;
     if (static_cast<int>(t.size() + right.size()) < COLS) t += std::string(COLS - t.size() - right.size(), ' ') + right;
     bar(0, t);
     if (!f.message.empty()) put(LINES - 5, 0, (f.messageIsError ? "! " : "") + f.message, f.messageIsError ? A_BOLD : A_NORMAL);
     else if (!gRunNotice.empty()) put(LINES - 5, 0, gRunNotice, A_BOLD);
+    // Two rows of help; when there is more, the second says where the rest is.
     std::vector<std::string> h = wrap(f.help, COLS - 6);
+    if (h.size() > 2) {
+        const std::string more = " ... (F1: all)";
+        h = wrap(f.help, COLS - 6);
+        std::string second = h[1];
+        while (!second.empty() && static_cast<int>(second.size() + more.size()) > COLS - 6) {
+            size_t cut = second.find_last_of(' ');
+            second = cut == std::string::npos ? "" : second.substr(0, cut);
+        }
+        h.resize(2);
+        h[1] = second + more;
+    }
     for (int i = 0; !f.help.empty() && i < 2 && i < static_cast<int>(h.size()); ++i) put(LINES - 4 + i, 0, (i ? "      " : "Help: ") + h[i]);
     bar(LINES - 2, " " + f.keys1);
     bar(LINES - 1, " " + f.keys2);
@@ -193,14 +237,29 @@ std::vector<std::string> choicesOf(const Question& q) {
 bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
 
 // --- treetops on a copy of the model ---
+// The last n lines of a listing; when the time-history table's header row
+// ("TIME  H1.Q1 ...") has scrolled out of them, it comes first, then "...".
 std::vector<std::string> tailOf(const fs::path& p, size_t n) {
     std::ifstream in(p);
     std::deque<std::string> q;
+    std::string header;
+    bool headerDropped = false;
     for (std::string l; std::getline(in, l);) {
+        std::string t = trim(l);
+        if (startsWith(t, "TIME ") && t != "TIME HISTORIES" && l.size() > t.size()) {
+            header = l;
+            headerDropped = false;
+        }
         q.push_back(l);
-        if (q.size() > n) q.pop_front();
+        if (q.size() > n) {
+            if (q.front() == header) headerDropped = true;
+            q.pop_front();
+        }
     }
-    return {q.begin(), q.end()};
+    std::vector<std::string> v;
+    if (headerDropped) v = {header, "   ..."};
+    v.insert(v.end(), q.begin(), q.end());
+    return v;
 }
 
 // What is connected to what: sensors, actuators, springs, bushings and the
@@ -259,14 +318,24 @@ std::vector<std::string> connections(const tt::ModelSpec& spec) {
 const char* kKeysCommon = "F1/? help  F2/s save  F3/r run  F4/c check  F5/v summary  F10/q quit";
 
 // A scrollable text in a pad (help, summary, run output, problems).
-void pager(const std::string& title, const std::string& screen, const std::vector<std::string>& lines, bool atEnd = false) {
+void pager(const std::string& title, const std::string& screen, const std::vector<std::string>& original, bool atEnd = false) {
+    // Long lines wrap at the screen's width (rebuilt after a resize).
+    std::vector<std::string> lines;
+    WINDOW* pad = nullptr;
+    int builtFor = -1, n = 1;
     size_t w = 1;
-    for (const std::string& l : lines) w = std::max(w, l.size());
-    int n = std::max<int>(1, static_cast<int>(lines.size()));
-    WINDOW* pad = newpad(n, static_cast<int>(w) + 1);
-    for (int i = 0; i < static_cast<int>(lines.size()); ++i) mvwaddstr(pad, i, 0, lines[i].c_str());
-    int top = atEnd ? n : 0, left = 0;
+    int top = atEnd ? 1 << 30 : 0, left = 0;
     for (;;) {
+        if (builtFor != COLS) {
+            if (pad) delwin(pad);
+            lines = wrapLines(original, std::max(20, COLS - 1));
+            w = 1;
+            for (const std::string& l : lines) w = std::max(w, l.size());
+            n = std::max<int>(1, static_cast<int>(lines.size()));
+            pad = newpad(n, static_cast<int>(w) + 1);
+            for (int i = 0; i < static_cast<int>(lines.size()); ++i) mvwaddstr(pad, i, 0, lines[i].c_str());
+            builtFor = COLS;
+        }
         if (!tooSmall()) {
             int rows = LINES - 3;
             top = std::max(0, std::min(top, n - rows));
@@ -608,8 +677,14 @@ private:
         int need = static_cast<int>(block.size() + rows.size() + meaningLines.size());
         int start = std::max(top, bottom - need + 1);
         int logRows = start - top - 1;
-        int first = std::max(0, static_cast<int>(log_.size()) - logRows);
-        for (int i = first, r = top; i < static_cast<int>(log_.size()) && r < start - 1; ++i, ++r) put(r, 0, log_[i]);
+        // The answers so far, long ones wrapped; as many of the latest as fit.
+        std::vector<std::string> history;
+        for (size_t i = log_.size(); i-- > 0 && static_cast<int>(history.size()) < logRows;) {
+            std::vector<std::string> w = wrapLine(log_[i], COLS - 1);
+            history.insert(history.begin(), w.begin(), w.end());
+        }
+        int skip = std::max(0, static_cast<int>(history.size()) - logRows);
+        for (int i = skip, r = top; i < static_cast<int>(history.size()) && r < start - 1; ++i, ++r) put(r, 0, history[i]);
         for (int i = 0; i < static_cast<int>(block.size()) && start + i <= bottom; ++i) put(start + i, 0, block[i], attrs[i]);
         int cr = start + static_cast<int>(block.size());
         for (const auto& row : rows) {
@@ -690,17 +765,27 @@ private:
                                          : "Enter edit the card  Esc/q back  F1/? help",
                         "Up/Down PgUp/PgDn move", note, !note.empty()};
                 drawFrame(f);
-                put(1, 0, forSave ? "Save " + doc_->path() + "?  " + head
-                              : opened ? "Opened " + doc_->path() + ": " + head + " (the checks treetops makes)"
-                                       : "Check: " + head, A_BOLD);
-                if (forSave && errors) put(2, 0, "the deck can be saved with errors and corrected later");
-                int r0 = 4, rows = mainBottom() - r0 + 1;
+                std::string heading = forSave ? "Save " + doc_->path() + "?  " + head
+                                    : opened ? "Opened " + doc_->path() + ": " + head + " (the checks treetops makes)"
+                                             : "Check: " + head;
+                int r = 1;
+                for (const std::string& l : wrapLine(heading, COLS - 1)) put(r++, 0, l, A_BOLD);
+                if (forSave && errors) put(r++, 0, "the deck can be saved with errors and corrected later");
+                // Each problem wraps onto as many rows as it needs; the selected one stays in view.
+                int r0 = r + 1, rows = std::max(1, mainBottom() - r0 + 1);
+                std::vector<std::vector<std::string>> text(p.size());
+                for (size_t i = 0; i < p.size(); ++i)
+                    text[i] = wrapLine((p[i].card ? "card " + std::to_string(p[i].card) + ": " : "") + p[i].text, COLS - 3);
                 if (sel < top) top = sel;
-                if (sel >= top + rows) top = sel - rows + 1;
-                for (int i = top; i < static_cast<int>(p.size()) && i < top + rows; ++i) {
-                    std::string t = (p[i].card ? "card " + std::to_string(p[i].card) + ": " : "") + p[i].text;
-                    put(r0 + i - top, 0, (i == sel ? "> " : "  ") + t, i == sel ? A_REVERSE : A_NORMAL, COLS);
-                }
+                auto height = [&](int from, int to) {
+                    int h = 0;
+                    for (int i = from; i <= to; ++i) h += static_cast<int>(text[i].size());
+                    return h;
+                };
+                while (top < sel && height(top, sel) > rows) ++top;
+                for (int i = top, row = r0; i < static_cast<int>(p.size()) && row < r0 + rows; ++i)
+                    for (size_t k = 0; k < text[i].size() && row < r0 + rows; ++k, ++row)
+                        put(row, 0, (i == sel && k == 0 ? "> " : "  ") + text[i][k], i == sel ? A_REVERSE : A_NORMAL, COLS);
                 if (p.empty()) put(r0, 2, "no problems");
                 refresh();
             }

@@ -1,13 +1,11 @@
 // treeset --rewrite IN [OUT]: reads a deck and writes its top file back in
 // normal form (../shared/spec/deck.md §1 "Writing never changes a value").
 // Exit 0 on success, 2 for a deck or usage error (then nothing is written).
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
-#include <unistd.h>
 #include "deck/deck.hpp"
+#include "util/files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -17,35 +15,6 @@ std::string canonicalOf(const std::string& path) {
     std::error_code ec;
     fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
     return ec ? path : p.string();
-}
-
-// Writes `text` to a temporary file next to `path`, then renames it over `path`.
-bool writeAtomically(const std::string& path, const std::string& text, std::string& why) {
-    fs::path target(path);
-    fs::path tmp = target.parent_path() / (".#" + target.filename().string() + "." + std::to_string(getpid()) + ".tmp");
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            why = "cannot create " + tmp.string();
-            return false;
-        }
-        out << text;
-        out.flush();
-        if (!out) {
-            why = "cannot write " + tmp.string();
-            out.close();
-            std::remove(tmp.c_str());
-            return false;
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        why = ec.message();
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
 }
 
 }  // namespace
@@ -79,9 +48,10 @@ int rewriteDeck(int argc, char** argv) {
         }
     }
     diags.print(std::cerr);
-    std::string why;
-    if (!writeAtomically(out, text, why)) {
-        std::cerr << "treeset: error: cannot write " << out << ": " << why << "\n";
+    // Atomically: the final name never holds a half-written deck.
+    std::string why = tt::writeFileAtomic(out, text);
+    if (!why.empty()) {
+        std::cerr << "treeset: error: " << out << " not written: " << why << "\n";
         return 2;
     }
     return 0;
