@@ -67,7 +67,7 @@ printf '%s\n' 'TITLE   Wrap' 'BODY    1           RIGID       1.0' '+       0.1 
     > "$long/wrapped-deck.dat"
 TT_W=80 TT_H=24 start "$long/wrapped-deck.dat"
 wait_for "error(s)" 5
-check treeset_tmux3_title_elided "screen | head -1 | grep -q '^ treeset  /.*\.\.\..*/wrapped-deck.dat  *opened \$'" "$(screen | head -1)"
+check treeset_tmux3_title_elided "screen | head -1 | grep -q '^ treeset  /.*\.\.\..*/wrapped-deck.dat  *opened *\$'" "$(screen | head -1)"
 # The triangle-inequality error is longer than 80 columns: its end is on a row of its own, indented.
 check treeset_tmux3_problem_wraps "screen | grep -q '^> card 2:' && screen | grep -q '^    .*break the triangle inequality *\$'" "$(screen | sed -n 3,10p)"
 keys Escape
