@@ -65,8 +65,12 @@ const std::vector<BeamQuestion>& beamQuestions() {
         {"EI", "bending stiffness, both planes, or EIy EIz (N*m^2)",
          "EI: bending stiffness (N*m^2); required; one value for both planes, or two: EIy (about the beam's local "
          "y axis, deflection along z) and EIz (about local z, deflection along y); > 0", ""},
-        {"GJ", "torsional stiffness (N*m^2)", "GJ: torsional stiffness (N*m^2); required; > 0", ""},
-        {"EA", "axial stiffness (N)", "EA: axial stiffness (N); required; > 0", ""},
+        {"GJ", "torsional stiffness (N*m^2)",
+         "GJ: torsional stiffness (N*m^2); required; > 0; rarely matters for a beam that only bends (its torsion "
+         "modes lie far above the bending ones); a solid round section has GJ = EI/(1+nu), about 0.77 EI", ""},
+        {"EA", "axial stiffness (N)",
+         "EA: axial stiffness (N); required; > 0; rarely matters for a beam that only bends (its axial modes lie "
+         "far above the bending ones); a solid round section of radius r has EA = 4 EI/r^2", ""},
         {"MASS/LENGTH", "mass per length (kg/m)",
          "MASS/LENGTH: mass per length (kg/m); required; >= 0 (0 only with a tip mass)", ""},
         {"ROTARY", "rotary inertia per length: 0, or polar, y, z (kg*m)",

@@ -76,3 +76,8 @@ check treeset_tf_nnum_default "grep -q '^TF 1 NNUM: numerator degree (<= NDEN) \
 # A FLEX body's mass properties are not asked (they come from its NODE cards).
 printf '%s\n' "add BODY" 2 FLEX quit yes | "$BIN/treeset" --plain sp.orig > flex.log 2>&1
 check treeset_flex_body_not_asked_mass "! grep -q '^BODY 2 MASS' flex.log && grep -q '^BODY 2 TYPE' flex.log" "$(grep -n '^BODY 2' flex.log)"
+
+# The beam's GJ and EA: a hint for a beam that only bends (solid round section: GJ = EI/(1+nu), EA = 4 EI/r^2).
+printf '%s\n' "Flexible arm" "" "" FLEX "" -1 2 1e4 "?" 5e3 "?" | "$BIN/treeset" --plain fb.dat > fb.log 2>&1
+check treeset_beam_gj_ea_hints "grep -q '^GJ: .*rarely matters for a beam that only bends.*GJ = EI/(1+nu)' fb.log && grep -q '^EA: .*rarely matters for a beam that only bends.*EA = 4 EI/r^2' fb.log" \
+    "$(grep -n '^GJ\|^EA' fb.log)"
