@@ -301,10 +301,10 @@ std::string choiceMeaning(std::string_view card, std::string_view field, std::st
     return "";
 }
 
-std::string helpLine(const FieldInfo& f) {
+std::string helpLine(const FieldInfo& f, bool required) {
     std::string s = fmt::format("{}: {}", f.name, f.meaning);
     if (f.unit[0]) s += fmt::format(" ({})", f.unit);
-    s += f.required() ? "; required" : fmt::format("; default {}", f.dflt);
+    s += f.required() || required ? "; required" : fmt::format("; default {}", f.dflt);
     if (f.min) s += fmt::format("; {} {}", f.minOpen ? ">" : ">=", formatReal(*f.min));
     if (f.max) s += fmt::format("; <= {}", formatReal(*f.max));
     if (!f.choices.empty()) {

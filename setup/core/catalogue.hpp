@@ -61,6 +61,7 @@ const std::vector<Section>& sections();
 std::string choiceMeaning(std::string_view card, std::string_view field, std::string_view choice);
 
 // One help line for a field: "MASS: mass of the body (kg); default: required; range >= 0".
-std::string helpLine(const FieldInfo& f);
+// `required`: the field is required where it is asked (a RIGID body's IXX), whatever its catalogue default.
+std::string helpLine(const FieldInfo& f, bool required = false);
 
 }  // namespace tt::setup

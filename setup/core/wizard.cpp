@@ -101,9 +101,9 @@ Question Wizard::fieldQuestion(const std::string& label, const std::string& card
     auto ctx = std::make_shared<Context>(context());
     Question q;
     q.prompt = fmt::format("{} {}: {}{}", label, f.name, f.meaning, f.unit[0] ? fmt::format(" ({})", f.unit) : "");
-    q.help = helpLine(f);
-    if (f.kind == Kind::Ref) q.help += "; choose from: " + ctx->list(f.ref, owner);
     bool req = required || (f.required() && !dflt);
+    q.help = helpLine(f, required);
+    if (f.kind == Kind::Ref) q.help += "; choose from: " + ctx->list(f.ref, owner);
     q.dflt = dflt.value_or("");
     q.shown = dflt ? "" : (req ? "" : f.dflt);
     q.choices = f.choices;

@@ -81,3 +81,7 @@ check treeset_flex_body_not_asked_mass "! grep -q '^BODY 2 MASS' flex.log && gre
 printf '%s\n' "Flexible arm" "" "" FLEX "" -1 2 1e4 "?" 5e3 "?" | "$BIN/treeset" --plain fb.dat > fb.log 2>&1
 check treeset_beam_gj_ea_hints "grep -q '^GJ: .*rarely matters for a beam that only bends.*GJ = EI/(1+nu)' fb.log && grep -q '^EA: .*rarely matters for a beam that only bends.*EA = 4 EI/r^2' fb.log" \
     "$(grep -n '^GJ\|^EA' fb.log)"
+
+# The help of a field the question requires says "required", not the catalogue's "default 0" (IXX of a RIGID body).
+printf '%s\n' "" "" "" "" 1 "" "" "" "?" | "$BIN/treeset" --plain ixx.dat > ixx.log 2>&1
+check treeset_required_help_agrees "grep -q '^IXX: inertia about the centre of mass (kg\*m^2); required; >= 0' ixx.log" "$(grep -n 'IXX' ixx.log)"
