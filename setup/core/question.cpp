@@ -26,6 +26,36 @@ std::string choiceLine(const Question& q, size_t i) {
     return q.choices[i] + ": " + q.choiceHelp[i];
 }
 
+namespace {
+
+size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+}  // namespace
+
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+    const std::string w = upper(word);
+    size_t best = std::max<size_t>(1, w.size() / 3) + 1;
+    std::string pick;
+    for (const std::string& c : candidates) {
+        size_t d = editDistance(w, upper(c));
+        if (d < best) { best = d; pick = c; }
+    }
+    return pick.empty() ? "" : " (did you mean " + pick + "?)";
+}
+
 std::string ask(Asker& ui, const Question& q) {
     for (;;) {
         std::string a = trim(ui.line(q));

@@ -55,6 +55,10 @@ int askCount(Asker& ui, const std::string& prompt, int dflt, int lo, int hi, con
 // "RGYRO: rate gyro ..." for choice i of q, "" when it has no meaning given.
 std::string choiceLine(const Question& q, size_t i);
 
+// " (did you mean X?)" for the candidate nearest to `word` (case-insensitive
+// edit distance, at most a third of its length, at least 1); "" when none is near.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
 std::string trim(const std::string& s);
 std::string upper(std::string s);
 

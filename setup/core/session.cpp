@@ -439,7 +439,11 @@ bool Session::command(const std::string& line) {
         ui_.say(errors ? fmt::format("the model has {} error(s)", errors) : "the model is valid");
     } else if (cmd == "ADD") {
         doc_.beginUnit();
-        if (!cardInfo(upper(arg))) ui_.error(fmt::format("no card \"{}\"", arg));
+        if (!cardInfo(upper(arg))) {
+            std::vector<std::string> names;
+            for (const CardInfo& c : catalogue()) names.push_back(c.name);
+            ui_.error(fmt::format("no card \"{}\"{}", arg, didYouMean(arg, names)));
+        }
         else doc_.add(w.askCard(upper(arg)));
         w.checkUnit();
     } else if (cmd == "COPY" && isIncluded(arg)) {

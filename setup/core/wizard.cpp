@@ -947,6 +947,24 @@ void Wizard::run_() {
     add(makeCard("TIME", {t0, tf, dt}));
 }
 
+namespace {
+
+// Output names a misspelt one may have meant: coordinates and rates, signals, ENERGY ...
+std::vector<std::string> outputCandidates(const ModelSpec& spec) {
+    std::vector<std::string> v{"ENERGY", "WORK", "HX", "HY", "HZ", "PX", "PY", "PZ"};
+    for (const HingeSpec& h : spec.hinges) {
+        int n = hingeNRot(spec, h) + hingeNTran(spec, h.id);
+        for (int d = 1; d <= n; ++d)
+            for (const char* q : {"Q", "U"}) v.push_back(fmt::format("H{}.{}{}", h.id, q, d));
+    }
+    for (const SensorSpec& x : spec.sensors) v.push_back(fmt::format("S{}", x.id));
+    for (const ActuatorSpec& x : spec.actuators) v.push_back(fmt::format("A{}", x.id));
+    for (const FuncSpec& x : spec.funcs) v.push_back(fmt::format("F{}", x.id));
+    return v;
+}
+
+}  // namespace
+
 // Output names, checked against the model; at most `max` (0: any number).
 std::vector<std::string> Wizard::askOutputNames(size_t max) {
     auto spec = std::make_shared<ModelSpec>(context().spec);
@@ -959,7 +977,7 @@ std::vector<std::string> Wizard::askOutputNames(size_t max) {
                    size_t n = 0;
                    for (std::string w; in >> w; ++n) {
                        std::optional<OutputName> o = parseOutputName(w);
-                       if (!o || w.size() > 12) return fmt::format("\"{}\" is no output name", w);
+                       if (!o || w.size() > 12) return fmt::format("\"{}\" is no output name{}", w, didYouMean(w, outputCandidates(*spec)));
                        std::string why = outputNameProblem(*spec, *o);
                        if (!why.empty()) return fmt::format("{}: {}", w, why);
                    }

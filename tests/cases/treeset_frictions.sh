@@ -85,3 +85,8 @@ check treeset_beam_gj_ea_hints "grep -q '^GJ: .*rarely matters for a beam that o
 # The help of a field the question requires says "required", not the catalogue's "default 0" (IXX of a RIGID body).
 printf '%s\n' "" "" "" "" 1 "" "" "" "?" | "$BIN/treeset" --plain ixx.dat > ixx.log 2>&1
 check treeset_required_help_agrees "grep -q '^IXX: inertia about the centre of mass (kg\*m^2); required; >= 0' ixx.log" "$(grep -n 'IXX' ixx.log)"
+
+# "Did you mean" for an unknown card or output name.
+printf '%s\n' "add SENSR" "add OUTPUT" "ENERGI" "H1.Q1" quit yes | "$BIN/treeset" --plain sp.orig > dym.log 2>&1
+check treeset_did_you_mean "grep -q '^error: no card \"SENSR\" (did you mean SENSOR?)' dym.log && grep -q '^error: \"ENERGI\" is no output name (did you mean ENERGY?)' dym.log" \
+    "$(grep -n '^error' dym.log)"
