@@ -1,9 +1,9 @@
 #include "core/runner.hpp"
-#include "deck/format.hpp"
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <deque>
 #include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
+#include "deck/format.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -349,6 +350,30 @@ int removeStaleRunCopies(const std::string& deckPath) {
         if (fs::remove(it->path(), rm)) ++removed;
     }
     return removed;
+}
+
+std::vector<std::string> listingTail(const std::string& path, size_t n) {
+    std::ifstream in(path);
+    std::deque<std::string> q;
+    std::string header;
+    bool headerDropped = false;
+    for (std::string l; std::getline(in, l);) {
+        size_t b = l.find_first_not_of(' ');
+        // The table's header: indented, "TIME" then the column names (not the "TIME HISTORIES" title).
+        if (b != std::string::npos && b > 0 && l.compare(b, 5, "TIME ") == 0) {
+            header = l;
+            headerDropped = false;
+        }
+        q.push_back(l);
+        if (q.size() > n) {
+            if (!header.empty() && q.front() == header) headerDropped = true;
+            q.pop_front();
+        }
+    }
+    std::vector<std::string> v;
+    if (headerDropped) v = {header, "   ..."};
+    v.insert(v.end(), q.begin(), q.end());
+    return v;
 }
 
 }  // namespace tt::setup

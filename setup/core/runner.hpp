@@ -91,4 +91,9 @@ private:
 // treeset is no longer alive; the number removed.
 int removeStaleRunCopies(const std::string& deckPath);
 
+// The last n lines of a treetops listing; when the time-history table's
+// header row ("TIME  H1.Q1 ...") has scrolled out of them, it comes first,
+// then "   ...", so that the columns keep their names.
+std::vector<std::string> listingTail(const std::string& path, size_t n);
+
 }  // namespace tt::setup

@@ -28,6 +28,7 @@ constexpr char kMarker = '\x01';
 constexpr const char* kCrashTag = "\x01" "crashed at answer ";
 
 volatile std::sig_atomic_t gAnswers = 0;   // answers handed out this session
+volatile std::sig_atomic_t gJournalOk = 1; // every answer reached the journal
 char gJournalPath[4096];                   // where a crash marker goes ("" = nowhere)
 
 // Async-signal-safe: the marker with the answer count, a line on stderr, then the signal again.
@@ -39,7 +40,7 @@ extern "C" void onCrash(int sig) {
     for (long v = gAnswers; d == 0 || v > 0; v /= 10) digits[d++] = static_cast<char>('0' + v % 10);
     while (d > 0) line[n++] = digits[--d];
     line[n++] = '\n';
-    if (gJournalPath[0]) {
+    if (gJournalPath[0] && gJournalOk) {
         int fd = ::open(gJournalPath, O_WRONLY | O_APPEND | O_CREAT, 0644);
         if (fd >= 0) {
             ssize_t w = ::write(fd, line, n);
@@ -48,6 +49,10 @@ extern "C" void onCrash(int sig) {
         }
         const char msg[] = "\ntreeset: internal error (crashed); the answers are kept in the journal: run treeset "
                            "again and recover all but the last (the one it crashed on)\n";
+        ssize_t w = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+        (void)w;
+    } else {
+        const char msg[] = "\ntreeset: internal error (crashed); this session's answers were not journalled\n";
         ssize_t w = ::write(STDERR_FILENO, msg, sizeof msg - 1);
         (void)w;
     }
@@ -66,7 +71,10 @@ void Journal::append(const std::string& line) {
     std::ofstream out(path_, std::ios::app | std::ios::binary);
     out << line << '\n';
     out.flush();
-    if (!out) ok_ = false;
+    if (!out) {
+        ok_ = false;
+        gJournalOk = 0;
+    }
 }
 
 void Journal::clear() {
@@ -107,6 +115,7 @@ bool Journal::reset(const std::vector<std::string>& answers) {
     for (const std::string& a : answers) text += a + "\n";
     if (writeFileAtomic(path_, text).empty()) return true;
     ok_ = false;
+    gJournalOk = 0;
     return false;
 }
 
@@ -119,7 +128,9 @@ std::string Journal::keepAside() {
 }
 
 void Journal::armCrashMarker() {
-    std::snprintf(gJournalPath, sizeof gJournalPath, "%s", path_.c_str());
+    // A journal kept unread (RecoverMode::Keep) is not this session's: no marker goes there.
+    std::snprintf(gJournalPath, sizeof gJournalPath, "%s", disabled_ ? "" : path_.c_str());
+    gJournalOk = ok_ ? 1 : 0;
     gAnswers = 0;
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, onCrash);
 }

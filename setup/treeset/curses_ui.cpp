@@ -237,31 +237,6 @@ std::vector<std::string> choicesOf(const Question& q) {
 bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
 
 // --- treetops on a copy of the model ---
-// The last n lines of a listing; when the time-history table's header row
-// ("TIME  H1.Q1 ...") has scrolled out of them, it comes first, then "...".
-std::vector<std::string> tailOf(const fs::path& p, size_t n) {
-    std::ifstream in(p);
-    std::deque<std::string> q;
-    std::string header;
-    bool headerDropped = false;
-    for (std::string l; std::getline(in, l);) {
-        std::string t = trim(l);
-        if (startsWith(t, "TIME ") && t != "TIME HISTORIES" && l.size() > t.size()) {
-            header = l;
-            headerDropped = false;
-        }
-        q.push_back(l);
-        if (q.size() > n) {
-            if (q.front() == header) headerDropped = true;
-            q.pop_front();
-        }
-    }
-    std::vector<std::string> v;
-    if (headerDropped) v = {header, "   ..."};
-    v.insert(v.end(), q.begin(), q.end());
-    return v;
-}
-
 // What is connected to what: sensors, actuators, springs, bushings and the
 // signal connections, one sentence each (after tt::printSummary's tree).
 std::vector<std::string> connections(const tt::ModelSpec& spec) {
@@ -544,7 +519,7 @@ private:
             if (o.size() < 4 || o.substr(o.size() - 4) != ".out") continue;
             v.push_back("");
             v.push_back("--- tail of the listing (" + o + ") ---");
-            std::vector<std::string> t = tailOf(o, 200);
+            std::vector<std::string> t = listingTail(o, 200);
             v.insert(v.end(), t.begin(), t.end());
         }
         std::string status = gRun->cancelled() ? "treetops cancelled" : "treetops exit " + std::to_string(gRun->exitCode());

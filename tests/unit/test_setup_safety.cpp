@@ -10,6 +10,7 @@
 #include "core/catalogue.hpp"
 #include "core/document.hpp"
 #include "core/question.hpp"
+#include "core/runner.hpp"
 #include "core/session.hpp"
 #include "core/wizard.hpp"
 #include "setup_fixture.hpp"
@@ -161,4 +162,41 @@ TEST_CASE("safety: a deck changed on disk while open is not overwritten without 
     CHECK(readText(path) == kPendulum);
     CHECK(readText(path + ".bak") == theirs);
     CHECK_FALSE(changedOnDisk(doc));
+}
+
+TEST_CASE("safety: the tail of a listing keeps the time-history table's header row") {
+    std::string path = scratch("tail.out");
+    std::string text = "TIME HISTORIES\n=====\n          TIME         H1.Q1\n";
+    for (int i = 0; i < 10; ++i) text += "  " + std::to_string(i) + ".0  0.5\n";
+    writeText(path, text);
+    std::vector<std::string> t = listingTail(path, 3);
+    CHECK(t == std::vector<std::string>{"          TIME         H1.Q1", "   ...", "  7.0  0.5", "  8.0  0.5", "  9.0  0.5"});
+    // When the header is within the tail, nothing is added.
+    std::vector<std::string> all = listingTail(path, 50);
+    CHECK(all.size() == 13);
+    CHECK(all[2] == "          TIME         H1.Q1");
+}
+
+TEST_CASE("safety: a crash in a session that kept an old journal unread leaves that journal alone") {
+    std::string path = scratch("keptcrash.dat");
+    writeText(path + ".journal", "x\n");
+    pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        Journal j(path);
+        ScriptAsker none{};
+        std::string note;
+        recoverJournal(none, j, RecoverMode::Keep, note);
+        j.armCrashMarker();
+        ScriptAsker inner{"a"};
+        JournalAsker ui(inner, j);
+        Question q{"q", "", "", {}, {}};
+        ui.line(q);
+        std::raise(SIGSEGV);
+        _exit(0);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    CHECK(WIFSIGNALED(status));
+    CHECK(readText(path + ".journal") == "x\n");
 }
