@@ -240,8 +240,12 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
         // An axis as the guided setup asks it: x, -y ... or three numbers.
         const FieldInfo* next = fieldInfo(*info, i + 2);
         if (std::string(f->name) == "AX" && next && std::string(next->name) == "AZ") {
-            std::string was = old && i + 2 < static_cast<int>(old->fields.size())
-                                  ? fmt::format("{} {} {}", old->fields[i], old->fields[i + 1], old->fields[i + 2]) : "x";
+            // The old axis (a blank component is 0); a new card's default is x.
+            auto comp = [&](int k) {
+                return k < static_cast<int>(old->fields.size()) && !old->fields[k].empty() ? old->fields[k] : std::string("0");
+            };
+            std::string was = old && i < static_cast<int>(old->fields.size())
+                                  ? fmt::format("{} {} {}", comp(i), comp(i + 1), comp(i + 2)) : "x";
             std::vector<std::string> a = axis(label + ": axis", was);
             v.insert(v.end(), a.begin(), a.end());
             i += 2;
@@ -800,14 +804,21 @@ void Wizard::controller() {
     }
 }
 
+// The most coefficients of one block treeset asks for (typed on one line each matrix).
+constexpr long long kMaxTypedCoefficients = 10000;
+
 // A TF, ZTF, SS, SUM or LIMIT block: its sizes, then as many coefficients as they call for.
 Item Wizard::blockCard(const std::string& card, int id) {
     std::string l = card + " " + str(id);
     std::vector<std::string> v{str(id)};
     if (card == "TF" || card == "ZTF") {
         std::string nn = field(l, card, 1);
-        std::string nd = field(l, card, 2, 0, {}, false, [nn](const std::string& a) {
-            return toInt(a) >= toInt(nn) ? "" : "NDEN must be at least NNUM";
+        std::string nd = field(l, card, 2, 0, {}, false, [nn](const std::string& a) -> std::string {
+            if (toInt(a) < toInt(nn)) return "NDEN must be at least NNUM";
+            const long long n = static_cast<long long>(toInt(nn)) + toInt(a) + 2;
+            return n <= kMaxTypedCoefficients ? "" : fmt::format("NNUM {} and NDEN {} make {} coefficients, more than the {} "
+                                                                 "treeset asks for: write this card in an editor",
+                                                                 nn, a, n, kMaxTypedCoefficients);
         });
         v.push_back(nn);
         v.push_back(nd);
@@ -825,7 +836,20 @@ Item Wizard::blockCard(const std::string& card, int id) {
         v.insert(v.end(), num.begin(), num.end());
         v.insert(v.end(), den.begin(), den.end());
     } else if (card == "SS") {
-        for (int i = 1; i < 5; ++i) v.push_back(field(l, "SS", i));
+        for (int i = 1; i < 5; ++i) {
+            // The matrices are typed here: their size, counted in 64 bits, is bounded (manual/treeset.md).
+            // Each size is checked with the sizes not yet given at their least (1), so that some answer always fits.
+            Validator sized = [i, v](const std::string& a) -> std::string {
+                long long x = i == 1 ? toInt(a) : toInt(v[1]), u = i == 2 ? toInt(a) : i > 2 ? toInt(v[2]) : 1,
+                          y = i == 3 ? toInt(a) : 1;
+                if (i == 4) return "";
+                const long long n = x * x + x * u + y * x + y * u;
+                return n <= kMaxTypedCoefficients ? "" : fmt::format("NX {}, NU {}, NY {} make {} matrix entries, more than the {} "
+                                                                     "treeset asks for: write this SS card in an editor",
+                                                                     x, u, y, n, kMaxTypedCoefficients);
+            };
+            v.push_back(field(l, "SS", i, 0, {}, false, sized));
+        }
         v.resize(6);
         int nx = toInt(v[1]), nu = toInt(v[2]), ny = toInt(v[3]);
         for (auto [m, r, c] : {std::tuple{"A", nx, nx}, {"B", nx, nu}, {"C", ny, nx}, {"D", ny, nu}}) {

@@ -90,3 +90,10 @@ check treeset_required_help_agrees "grep -q '^IXX: inertia about the centre of m
 printf '%s\n' "add SENSR" "add OUTPUT" "ENERGI" "H1.Q1" quit yes | "$BIN/treeset" --plain sp.orig > dym.log 2>&1
 check treeset_did_you_mean "grep -q '^error: no card \"SENSR\" (did you mean SENSOR?)' dym.log && grep -q '^error: \"ENERGI\" is no output name (did you mean ENERGY?)' dym.log" \
     "$(grep -n '^error' dym.log)"
+
+# Editing an HROT card whose AY, AZ are blank: the axis question's default is the old axis, blanks as 0.
+printf '%s\n' 'BODY    1           RIGID       1.0' '+       0.1         0.1         0.1' 'HINGE   1           0           0' \
+    'HROT    1           1.0' 'TIME                1.0         0.01' > hr.dat
+printf '%s\n' "edit 3" "" "" save yes quit | "$BIN/treeset" --plain hr.dat > hr.log 2>&1
+check treeset_edit_axis_default "grep -q '^HROT 1: axis \[1.0 0 0\]: ' hr.log && grep -q '^HROT    1           1.0         0.0         0.0\$' hr.dat" \
+    "$(grep -n axis hr.log; grep HROT hr.dat)"

@@ -135,3 +135,11 @@ if command -v script > /dev/null; then
     check treeset_term_dumb_plain "grep -q 'treeset: the terminal type \"dumb\" cannot move the cursor: plain questions' dumb.log && grep -q '^Command (list' dumb.log" \
         "$(head -5 dumb.log)"
 fi
+
+# --- sizes that would overflow: counted in 64 bits, refused at the field ----
+cp "$P" big.dat
+printf '%s\n' "add SS" "" 65536 1 1 1 1 "" "0" "1" "1" "0" "add TF" "" 0 2147483647 1 "1" "1.0" "1.0" quit yes | "$BIN/treeset" --plain big.dat > big.log 2>&1
+check treeset_ss_size_64bit "grep -q '^error: NX 65536, NU 1, NY 1 make 4295098369 matrix entries, more than the 10000 treeset asks for' big.log" \
+    "$(grep -n 'error\|SS 1' big.log | head -5)"
+check treeset_tf_size_64bit "grep -q '^error: NNUM 0 and NDEN 2147483647 make 2147483649 coefficients, more than the 10000' big.log" \
+    "$(grep -n 'error\|TF' big.log | head -5)"
