@@ -240,42 +240,53 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
         // An axis as the guided setup asks it: x, -y ... or three numbers.
         const FieldInfo* next = fieldInfo(*info, i + 2);
         if (std::string(f->name) == "AX" && next && std::string(next->name) == "AZ") {
-            // The old axis (a blank component is 0); a new card's default is x.
-            auto comp = [&](int k) {
-                return k < static_cast<int>(old->fields.size()) && !old->fields[k].empty() ? old->fields[k] : std::string("0");
-            };
-            std::string was = old && i < static_cast<int>(old->fields.size())
-                                  ? fmt::format("{} {} {}", comp(i), comp(i + 1), comp(i + 2)) : "x";
-            std::vector<std::string> a = axis(label + ": axis", was);
+            std::vector<std::string> a = axis(label + ": axis", oldAxis(old, i));
             v.insert(v.end(), a.begin(), a.end());
             i += 2;
             continue;
         }
-        int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
         std::optional<std::string> d;
         if (old) d = oldValue;
-        Question q = fieldQuestion(label, name, i, owner, d, requiredByType(name, v, i));
-        // TACH, POT, TMOTOR: BODY is a hinge and NODE one of its DOFs, asked as the guided setup asks them.
-        const bool onHinge = (name == "SENSOR" || name == "ACTUATOR") && v.size() >= 2 &&
-                             (upper(v[1]) == "TACH" || upper(v[1]) == "POT" || upper(v[1]) == "TMOTOR");
-        if (onHinge && i == 2) {
-            q = fieldQuestion(label, "HINGE", 0, 0, d);
-            q.prompt = label + (name == "SENSOR" ? " BODY: the hinge whose DOF is measured" : " BODY: the hinge whose DOF is driven");
-        } else if (onHinge && i == 3) {
-            q = fieldQuestion(label, "HSPRING", 1, toInt(v[2]), d);
-            q.prompt = fmt::format("{} NODE: the DOF of hinge {}", label, v[2]);
-        }
-        // A hinge's DOF measured or driven: the simulation's checks (POT on a SPHERE rotation).
-        if ((name == "SENSOR" || name == "ACTUATOR") && i == 3) alsoCheck(q, simCheck(name, v, i, {}, old ? index : -1));
-        if (info->extension) {
-            // The simulation's checks on the card: the answers so far, the old values after.
-            std::vector<std::string> rest;
-            if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());
-            alsoCheck(q, simCheck(name, v, i, rest, old ? index : -1));
-        }
+        Question q = cardField(name, v, i, label, d, old, index);
         v.push_back(ask(ui_, q));
     }
     return makeCard(name, v);
+}
+
+// The old axis of fields i..i+2 (a blank component is 0); a new card's default is x.
+std::string Wizard::oldAxis(const Item* old, int i) {
+    if (!old || i >= static_cast<int>(old->fields.size())) return "x";
+    auto comp = [&](int k) {
+        return k < static_cast<int>(old->fields.size()) && !old->fields[k].empty() ? old->fields[k] : std::string("0");
+    };
+    return fmt::format("{} {} {}", comp(i), comp(i + 1), comp(i + 2));
+}
+
+// The question of field i of card `name` in the editor (v: the answers so far).
+Question Wizard::cardField(const std::string& name, const std::vector<std::string>& v, int i, const std::string& label,
+                           const std::optional<std::string>& d, const Item* old, int index) const {
+    const FieldInfo* f = fieldInfo(*cardInfo(name), i);
+    int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
+    Question q = fieldQuestion(label, name, i, owner, d, requiredByType(name, v, i));
+    // TACH, POT, TMOTOR: BODY is a hinge and NODE one of its DOFs, asked as the guided setup asks them.
+    const bool onHinge = (name == "SENSOR" || name == "ACTUATOR") && v.size() >= 2 &&
+                         (upper(v[1]) == "TACH" || upper(v[1]) == "POT" || upper(v[1]) == "TMOTOR");
+    if (onHinge && i == 2) {
+        q = fieldQuestion(label, "HINGE", 0, 0, d);
+        q.prompt = label + (name == "SENSOR" ? " BODY: the hinge whose DOF is measured" : " BODY: the hinge whose DOF is driven");
+    } else if (onHinge && i == 3) {
+        q = fieldQuestion(label, "HSPRING", 1, toInt(v[2]), d);
+        q.prompt = fmt::format("{} NODE: the DOF of hinge {}", label, v[2]);
+    }
+    // A hinge's DOF measured or driven: the simulation's checks (POT on a SPHERE rotation).
+    if ((name == "SENSOR" || name == "ACTUATOR") && i == 3) alsoCheck(q, simCheck(name, v, i, {}, old ? index : -1));
+    if (cardInfo(name)->extension) {
+        // The simulation's checks on the card: the answers so far, the old values after.
+        std::vector<std::string> rest;
+        if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());
+        alsoCheck(q, simCheck(name, v, i, rest, old ? index : -1));
+    }
+    return q;
 }
 
 // OUTPUT, FUNC, TF, ZTF, SS and USERPAR added in the editor: the questions of

@@ -99,6 +99,10 @@ private:
     Validator simCheck(const std::string& name, const std::vector<std::string>& sofar, int i,
                        const std::vector<std::string>& rest = {}, int index = -1) const;
     void userBlock();
+    // The editor's question for field i of `name` (v: the answers so far).
+    Question cardField(const std::string& name, const std::vector<std::string>& v, int i, const std::string& label,
+                       const std::optional<std::string>& d, const Item* old, int index) const;
+    static std::string oldAxis(const Item* old, int i);
     int add(Item card);   // doc_.add, then checkUnit()
 
     std::vector<std::string> axis(const std::string& prompt, const std::string& dflt);
