@@ -280,7 +280,9 @@ Question Wizard::cardField(const std::string& name, const std::vector<std::strin
     }
     // A hinge's DOF measured or driven: the simulation's checks (POT on a SPHERE rotation).
     if ((name == "SENSOR" || name == "ACTUATOR") && i == 3) alsoCheck(q, simCheck(name, v, i, {}, old ? index : -1));
-    if (cardInfo(name)->extension) {
+    // The cards of one DOF: the simulation's checks too (HSPRING, HPRESC, HINIT Q0 on a SPHERE rotation).
+    const bool oneDof = name == "HSPRING" || name == "HINIT" || name == "HPRESC";
+    if (cardInfo(name)->extension || oneDof) {
         // The simulation's checks on the card: the answers so far, the old values after.
         std::vector<std::string> rest;
         if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());

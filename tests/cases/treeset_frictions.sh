@@ -97,3 +97,9 @@ printf '%s\n' 'BODY    1           RIGID       1.0' '+       0.1         0.1    
 printf '%s\n' "edit 3" "" "" save yes quit | "$BIN/treeset" --plain hr.dat > hr.log 2>&1
 check treeset_edit_axis_default "grep -q '^HROT 1: axis \[1.0 0 0\]: ' hr.log && grep -q '^HROT    1           1.0         0.0         0.0\$' hr.dat" \
     "$(grep -n axis hr.log; grep HROT hr.dat)"
+
+# The cards of one DOF added in the editor: what the checks refuse on a SPHERE rotation is refused at the field.
+cp sp.orig one.dat
+printf '%s\n' "add HSPRING" 1 1 4 10 "" "" "add HINIT" 1 1 0.5 "" 0.1 "add HPRESC" 1 2 quit | "$BIN/treeset" --plain one.dat > one.log 2>&1
+check treeset_one_dof_cards_checked "grep -q '^error: HSPRING 1 1 field DOF: DOF 1 is a SPHERE rotation' one.log && grep -q '^error: HINIT 1 1 field Q0: DOF 1 is a SPHERE rotation; give its orientation on an HQUAT card' one.log && grep -q '^error: HPRESC 1 2 field DOF: DOF 2 is a SPHERE rotation' one.log && ! grep -q '^check: error' one.log" \
+    "$(grep -n 'error' one.log | head -6)"
