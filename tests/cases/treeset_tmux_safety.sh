@@ -3,7 +3,8 @@
 # names from the menu (it crashed), a choice's meaning under the choices, the
 # help line saying that F1 has the rest, long problems wrapped on the check
 # screen and a long deck path elided in the title bar (not cut), keys ignored
-# while the terminal is too small, and TERM=dumb falling back to plain mode.
+# while the terminal is too small, TERM=dumb falling back to plain mode, and a
+# crash (SIGSEGV) marked in the journal, recovered without the answer it hit.
 set -u
 cd "$(dirname "$0")/../.."
 BIN=${TT_BIN:-$PWD/build}
@@ -92,3 +93,23 @@ text quit
 keys Enter
 wait_for treeset-exited 5
 check treeset_tmux3_term_dumb_quit "screen | grep -q treeset-exited" "$(screen | tail -3)"
+
+# (f) a crash in full screen: the journal marks it; the next start offers the answers before it (but-last).
+TT_W=80 TT_H=24 start crash.dat
+wait_for "TITLE: run title" 5
+for a in "Crash test" 2; do text "$a"; keys Enter; sleep 0.2; done
+wait_for "BODY ID" 5
+pid=$(tm list-panes -t tt -F '#{pane_pid}')
+kill -SEGV $(pgrep -P "$pid" treeset) 2>/dev/null
+wait_for treeset-exited 5
+check treeset_tmux3_crash_marked "tail -n 1 '$T/crash.dat.journal' | grep -q 'crashed at answer 2\$'" "$(od -c "$T/crash.dat.journal" | tail -3)"
+TT_W=80 TT_H=24 start crash.dat
+wait_for "recover them?" 5
+check treeset_tmux3_crash_offer "screen | tr '\n' ' ' | grep -q 'treeset crashed on answer 2, \"2\"' && screen | grep -q 'Enter takes the default: but-last'" "$(screen | sed -n 8,16p)"
+keys Enter
+wait_for "Number of bodies to add" 5
+check treeset_tmux3_crash_replayed_before "screen | grep -q '^TITLE: run title.*: Crash test' && screen | grep -q '^Number of bodies to add'" "$(screen | head -8)"
+keys F10
+sleep 0.3
+keys y
+wait_for treeset-exited 5
