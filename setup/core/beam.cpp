@@ -231,6 +231,20 @@ std::string beamMessage(const std::string& m) {
 namespace {
 
 std::string real(double x) { return formatReal(x); }
+
+// A value of a NODE, MODE or SHAPE card in the deck's fixed format: the
+// shortest round-trip form when it fits a 12-column field with a blank after
+// it, else rounded to as many significant digits as fit (8 or more, far
+// below the accuracy of the lumped-mass model).
+std::string fixed(double x) {
+    std::string s = formatReal(x);
+    for (int digits = 16; s.size() > 11 && digits >= 1; --digits) {
+        std::string t = fmt::format("{:.{}g}", x, digits);
+        if (t.find_first_of(".eE") == std::string::npos) t += ".0";   // still a real
+        if (t.size() <= 11) s = t;
+    }
+    return s;
+}
 bool allZero(std::initializer_list<double> v) {
     return std::all_of(v.begin(), v.end(), [](double x) { return x == 0 && !std::signbit(x); });
 }
@@ -249,20 +263,20 @@ BeamCards beamCards(const flex::BeamSpec& spec, const flex::BeamModel& model, in
     out.cards.push_back({"BODY", {std::to_string(body), "FLEX"}});
     // The fields and omissions of flex::writeFlexCards.
     for (const NodeSpec& n : s.nodes) {
-        std::vector<std::string> f{std::to_string(n.body), std::to_string(n.node), real(n.pos[0]), real(n.pos[1]),
-                                   real(n.pos[2]), real(n.mass)};
+        std::vector<std::string> f{std::to_string(n.body), std::to_string(n.node), fixed(n.pos[0]), fixed(n.pos[1]),
+                                   fixed(n.pos[2]), fixed(n.mass)};
         const Inertia6& j = n.inertia;
         if (!allZero({j.xx, j.yy, j.zz, j.xy, j.xz, j.yz}))
-            for (double v : {j.xx, j.yy, j.zz, j.xy, j.xz, j.yz}) f.push_back(real(v));
+            for (double v : {j.xx, j.yy, j.zz, j.xy, j.xz, j.yz}) f.push_back(fixed(v));
         out.cards.push_back({"NODE", f});
     }
     for (const ModeSpec& m : s.modes)
-        out.cards.push_back({"MODE", {std::to_string(m.body), std::to_string(m.mode), real(m.freq), real(m.zeta)}});
+        out.cards.push_back({"MODE", {std::to_string(m.body), std::to_string(m.mode), fixed(m.freq), fixed(m.zeta)}});
     for (const ShapeSpec& h : s.shapes) {
         std::vector<std::string> f{std::to_string(h.body), std::to_string(h.mode), std::to_string(h.node),
-                                   real(h.u[0]), real(h.u[1]), real(h.u[2])};
+                                   fixed(h.u[0]), fixed(h.u[1]), fixed(h.u[2])};
         if (!allZero({h.r[0], h.r[1], h.r[2]}))
-            for (double v : h.r) f.push_back(real(v));
+            for (double v : h.r) f.push_back(fixed(v));
         out.cards.push_back({"SHAPE", f});
     }
     return out;

@@ -69,7 +69,10 @@ check treeset_ext_beam_exit "[ $rc -eq 0 ]" "exit $rc: $(tail -3 spin.log)"
     printf 'HINGE   1           0           0\nHROT    1           0.0         0.0         1.0\n'
     printf 'HINIT   1           1                       10.0\nTIME                1.0         0.01\nOUTPUT  E1.1        H1.U1\n'
 } > spin.expected
-check treeset_ext_beam_deck_is_treeflx "cmp -s spin.dat spin.expected" "$(diff spin.dat spin.expected | head -6)"
+# treeflx's cards, NODE, MODE and SHAPE values rounded to fit the fixed format (issue 18).
+awk -f "$SRC/same_cards.awk" spin.dat spin.expected > spin.cmp
+same=$?
+check treeset_ext_beam_deck_is_treeflx "[ $same -eq 0 ]" "$(cat spin.cmp)"
 check treeset_ext_beam_gstiff "grep -q '^GSTIFF,1,FX,15,1,1,' spin.dat && grep -q '^GSTIFF,1,WZZ,,1,1,' spin.dat" \
     "$(grep GSTIFF spin.dat | head -3)"
 "$BIN/treetops" spin.dat > spin.run 2>&1
@@ -92,7 +95,9 @@ check treeset_ext_recompute_offer "grep -q 'BODY 1 is a beam made by treeset or 
     sed 's/^\$ treeflx: /$ treeset beam: /' edit.flx
     sed -n '/^HINGE/,$p' spin.dat
 } > edit.expected
-check treeset_ext_recompute_deck "[ $rc -eq 0 ] && cmp -s edit.dat edit.expected" "exit $rc: $(diff edit.dat edit.expected | head -6)"
+awk -f "$SRC/same_cards.awk" edit.dat edit.expected > edit.cmp
+same=$?
+check treeset_ext_recompute_deck "[ $rc -eq 0 ] && [ $same -eq 0 ]" "exit $rc: $(cat edit.cmp)"
 "$BIN/treetops" --check edit.dat > edit.check 2>&1
 check treeset_ext_recompute_check "[ $? -eq 0 ]" "$(head -3 edit.check)"
 

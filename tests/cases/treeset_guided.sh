@@ -4,7 +4,8 @@
 # - a FLEX body from a beam entered in the guided setup: checkSpec's messages
 #   refuse bad answers, the frequencies are shown, "no" asks again with the
 #   answers as defaults; the NODE/MODE/SHAPE cards written into the deck are
-#   those treeflx writes for the same beam; a session cut in the middle of the
+#   those treeflx writes for the same beam (NODE, MODE, SHAPE values rounded to
+#   fit the fixed format: same_cards.awk); a session cut in the middle of the
 #   beam questions is recovered from its journal;
 # - a USER controller block (USER, USERPAR, USERLIB) in the guided controller
 #   questions, the library checked (warnings for a missing file, a missing
@@ -45,7 +46,12 @@ check treeset_beam_asks_again "grep -q 'BODY 1 beam LENGTH: beam length (m) \[2\
     printf 'HINGE   1           0           0\nHROT    1           0.0         0.0         1.0\n'
     printf 'MINIT   1           1           0.01\nTIME                1.0         0.01\nOUTPUT  E1.1        E1.2\n'
 } > flexbeam.expected
-check treeset_beam_deck_is_treeflx "cmp -s flexbeam.dat flexbeam.expected" "$(diff flexbeam.dat flexbeam.expected | head -6)"
+# treeflx's cards, their values rounded to fit the fixed format (issue 18: treeset writes NODE, MODE and SHAPE fixed).
+awk -f "$SRC/same_cards.awk" flexbeam.dat flexbeam.expected > beam.cmp
+same=$?
+check treeset_beam_deck_is_treeflx "[ $same -eq 0 ]" "$(cat beam.cmp)"
+check treeset_beam_cards_fixed_format "! grep -q '^\(NODE\|MODE\|SHAPE\),' flexbeam.dat && grep -q '^MODE    1           1           8.234397171 0.01\$' flexbeam.dat" \
+    "$(grep -n '^MODE\|^SHAPE' flexbeam.dat | head -3)"
 f1=$(sed -n 's/^\$ treeflx: mode 1 \([^ ]*\) Hz$/\1/p' beam.flx)
 shown=$(sed -n 's/^  mode 1: \([^ ]*\) Hz$/\1/p' flexbeam.log | tail -1)
 check treeset_beam_frequencies_shown "awk -v a='$f1' -v b='$shown' 'BEGIN { exit !(a > 0 && (a - b) / a < 1e-5 && (b - a) / a < 1e-5) }'" \
