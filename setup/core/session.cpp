@@ -305,6 +305,14 @@ std::vector<ProblemEntry> problemEntries(const Document& doc, int* errors, int* 
     return out;
 }
 
+std::string nothingToRefer(const CardInfo& card, const Document& doc) {
+    const FieldInfo* f = fieldInfo(card, 0);
+    if (card.isText || !f || f->kind != Kind::Ref || !f->required()) return "";
+    Context ctx{doc.spec()};
+    if (ctx.list(f->ref, 0) != "none") return "";
+    return fmt::format("a {} card names {} ({}), and the model has none yet: add that first", card.name, f->meaning, f->name);
+}
+
 int Session::openCheck() {
     int errors = 0, warnings = 0;
     std::vector<ProblemEntry> p = problemEntries(doc_, &errors, &warnings);
@@ -450,12 +458,17 @@ bool Session::command(const std::string& line) {
         ui_.say(errors ? fmt::format("the model has {} error(s)", errors) : "the model is valid");
     } else if (cmd == "ADD") {
         doc_.beginUnit();
-        if (!cardInfo(upper(arg))) {
+        const CardInfo* info = cardInfo(upper(arg));
+        std::string missing = info ? nothingToRefer(*info, doc_) : "";
+        if (!info) {
             std::vector<std::string> names;
             for (const CardInfo& c : catalogue()) names.push_back(c.name);
             ui_.error(fmt::format("no card \"{}\"{}", arg, didYouMean(arg, names)));
+        } else if (!missing.empty()) {
+            ui_.error(missing);   // its first question would have no answer
+        } else {
+            doc_.add(w.askCard(upper(arg)));
         }
-        else doc_.add(w.askCard(upper(arg)));
         w.checkUnit();
     } else if (cmd == "COPY" && isIncluded(arg)) {
         // a card of an INCLUDEd file: a copy of it in the deck, to edit there

@@ -128,6 +128,11 @@ struct ProblemEntry {
 };
 std::vector<ProblemEntry> problemEntries(const Document& doc, int* errors = nullptr, int* warnings = nullptr);
 
+// Why a card cannot be added yet: its first field refers to something the
+// model has none of (USERPAR without a USER block, SNOISE without a sensor);
+// "" when it can.
+std::string nothingToRefer(const CardInfo& card, const Document& doc);
+
 enum class Outcome { Saved, Quit };
 
 class Session {

@@ -103,3 +103,8 @@ cp sp.orig one.dat
 printf '%s\n' "add HSPRING" 1 1 4 10 "" "" "add HINIT" 1 1 0.5 "" 0.1 "add HPRESC" 1 2 quit | "$BIN/treeset" --plain one.dat > one.log 2>&1
 check treeset_one_dof_cards_checked "grep -q '^error: HSPRING 1 1 field DOF: DOF 1 is a SPHERE rotation' one.log && grep -q '^error: HINIT 1 1 field Q0: DOF 1 is a SPHERE rotation; give its orientation on an HQUAT card' one.log && grep -q '^error: HPRESC 1 2 field DOF: DOF 2 is a SPHERE rotation' one.log && ! grep -q '^check: error' one.log" \
     "$(grep -n 'error' one.log | head -6)"
+
+# A card whose first field names something the model has none of is not begun (its question would have no answer).
+printf '%s\n' "add USERPAR" "add SNOISE" list quit | "$BIN/treeset" --plain sp.orig > none.log 2>&1
+check treeset_add_needs_referent "grep -q '^error: a USERPAR card names USER block (ID), and the model has none yet: add that first' none.log && grep -q '^error: a SNOISE card names sensor (ID), and the model has none yet' none.log && grep -q '^   1 TITLE Sphere' none.log" \
+    "$(grep -n 'error\|TITLE' none.log | head -4)"
