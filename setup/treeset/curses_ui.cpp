@@ -202,7 +202,6 @@ void drawFrame(const Frame& f) {
     std::vector<std::string> h = wrap(f.help, COLS - 6);
     if (h.size() > 2) {
         const std::string more = " ... (F1: all)";
-        h = wrap(f.help, COLS - 6);
         std::string second = h[1];
         while (!second.empty() && static_cast<int>(second.size() + more.size()) > COLS - 6) {
             size_t cut = second.find_last_of(' ');
