@@ -30,6 +30,7 @@ constexpr const char* kCrashTag = "\x01" "crashed at answer ";
 volatile std::sig_atomic_t gAnswers = 0;   // answers handed out this session
 volatile std::sig_atomic_t gJournalOk = 1; // every answer reached the journal
 char gJournalPath[4096];                   // where a crash marker goes ("" = nowhere)
+void (*gCrashCleanup)() = nullptr;         // e.g. endwin, before the message
 
 // Async-signal-safe: the marker with the answer count, a line on stderr, then the signal again.
 extern "C" void onCrash(int sig) {
@@ -40,6 +41,7 @@ extern "C" void onCrash(int sig) {
     for (long v = gAnswers; d == 0 || v > 0; v /= 10) digits[d++] = static_cast<char>('0' + v % 10);
     while (d > 0) line[n++] = digits[--d];
     line[n++] = '\n';
+    if (gCrashCleanup) gCrashCleanup();
     if (gJournalPath[0] && gJournalOk) {
         int fd = ::open(gJournalPath, O_WRONLY | O_APPEND | O_CREAT, 0644);
         if (fd >= 0) {
@@ -63,6 +65,8 @@ extern "C" void onCrash(int sig) {
 }  // namespace
 
 void noteAnswer() { gAnswers = gAnswers + 1; }
+
+void setCrashCleanup(void (*cleanup)()) { gCrashCleanup = cleanup; }
 
 Journal::Journal(std::string deckPath) : path_(deckPath + ".journal"), deck_(std::move(deckPath)) {}
 

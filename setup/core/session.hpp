@@ -49,6 +49,9 @@ private:
 
 // Counts the answers handed out (replayed or typed), for the crash marker.
 void noteAnswer();
+// Called by the crash handler before its message (the full screen gives the
+// terminal back, so that the message is readable and the shell usable).
+void setCrashCleanup(void (*cleanup)());
 
 // How the answers of an unfinished session are treated at start.
 enum class RecoverMode {

@@ -1029,8 +1029,12 @@ struct Screen {
         noecho();
         nonl();
         keypad(stdscr, TRUE);
+        setCrashCleanup([] { endwin(); });   // best effort: the terminal back before the crash message
     }
-    ~Screen() { endwin(); }
+    ~Screen() {
+        setCrashCleanup(nullptr);
+        endwin();
+    }
 };
 
 }  // namespace

@@ -103,6 +103,7 @@ pid=$(tm list-panes -t tt -F '#{pane_pid}')
 kill -SEGV $(pgrep -P "$pid" treeset) 2>/dev/null
 wait_for treeset-exited 5
 check treeset_tmux3_crash_marked "tail -n 1 '$T/crash.dat.journal' | grep -q 'crashed at answer 2\$'" "$(od -c "$T/crash.dat.journal" | tail -3)"
+check treeset_tmux3_crash_message "screen | grep -q '^treeset: internal error (crashed); the answers are kept in the journal'" "$(screen | tail -5)"
 TT_W=80 TT_H=24 start crash.dat
 wait_for "recover them?" 5
 check treeset_tmux3_crash_offer "screen | tr '\n' ' ' | grep -q 'treeset crashed on answer 2, \"2\"' && screen | grep -q 'Enter takes the default: but-last'" "$(screen | sed -n 8,16p)"
