@@ -65,7 +65,35 @@ const std::vector<Param>& funcParams(const std::string& type) {
     return table.back().second;
 }
 
+// An axis as the user gives it: x, -y, ... or (ax, ay, az).
+std::string axisName(const Vec3& a) {
+    for (int k = 0; k < 3; ++k) {
+        bool alone = a[(k + 1) % 3] == 0 && a[(k + 2) % 3] == 0 && a[k] != 0;
+        if (alone) return std::string(a[k] < 0 ? "-" : "") + "xyz"[k];
+    }
+    return fmt::format("({}, {}, {})", formatReal(a[0]), formatReal(a[1]), formatReal(a[2]));
+}
+
 }  // namespace
+
+// What DOF `dof` of hinge `hinge` is (deck.md §3: rotations first, then translations).
+std::string dofMeaning(const ModelSpec& spec, int hinge, int dof) {
+    const HingeSpec* h = findHinge(spec, hinge);
+    if (!h || dof < 1) return "";
+    const int nrot = hingeNRot(spec, *h);
+    if (dof <= nrot) {
+        if (h->type == HingeType::Sphere)
+            return fmt::format("SPHERE rotation, rate about the body's {} axis (no angle: Euler parameters)", "xyz"[dof - 1]);
+        int k = 0;
+        for (const AxisSpec& a : spec.hrot)
+            if (a.hinge == hinge && ++k == dof) return "rotation about " + axisName(a.axis);
+        return "";
+    }
+    int k = nrot;
+    for (const AxisSpec& a : spec.htran)
+        if (a.hinge == hinge && ++k == dof) return "translation along " + axisName(a.axis);
+    return "";
+}
 
 Question Wizard::fieldQuestion(const std::string& label, const std::string& card, int i, int owner,
                                std::optional<std::string> dflt, bool required) const {
@@ -73,12 +101,19 @@ Question Wizard::fieldQuestion(const std::string& label, const std::string& card
     auto ctx = std::make_shared<Context>(context());
     Question q;
     q.prompt = fmt::format("{} {}: {}{}", label, f.name, f.meaning, f.unit[0] ? fmt::format(" ({})", f.unit) : "");
-    q.help = helpLine(f);
-    if (f.kind == Kind::Ref) q.help += "; choose from: " + ctx->list(f.ref, owner);
     bool req = required || (f.required() && !dflt);
+    q.help = helpLine(f, required);
+    if (f.kind == Kind::Ref) q.help += "; choose from: " + ctx->list(f.ref, owner);
     q.dflt = dflt.value_or("");
     q.shown = dflt ? "" : (req ? "" : f.dflt);
     q.choices = f.choices;
+    for (const std::string& c : f.choices) q.choiceHelp.push_back(choiceMeaning(card, f.name, c));
+    // A hinge's DOFs: each named by its axis.
+    if (f.kind == Kind::Ref && f.ref == Ref::Dof && owner > 0)
+        for (int d = 1; d <= ctx->dofCount(owner); ++d) {
+            q.choices.push_back(str(d));
+            q.choiceHelp.push_back(dofMeaning(ctx->spec, owner, d));
+        }
     std::string what = fmt::format("{} {}", label, f.name);
     q.check = [ctx, f, owner, req, what](const std::string& a) -> std::string {
         if (a.empty()) return req ? what + " is required" : "";
@@ -133,6 +168,56 @@ std::string Wizard::extField(const std::string& label, const std::string& card, 
     return ask(ui_, q);
 }
 
+namespace {
+
+// First-line fields a card leaves blank before its repeated fields start on
+// the continuation lines (deck.md §5, §6: TF, ZTF, SS coefficients; FUNC TABLE
+// points): never asked.
+bool layoutBlank(const std::string& name, int i) {
+    if (name == "TF") return i >= 3 && i < 6;
+    if (name == "ZTF") return i >= 4 && i < 6;
+    if (name == "SS") return i == 5;
+    return false;
+}
+
+// Field i is one the card's TYPE (field 1, answered as v[1]) does not use
+// (deck.md §3, §5: "Which fields each type uses"): left blank, not asked.
+bool unusedByType(const std::string& name, const std::vector<std::string>& v, int i) {
+    if (v.size() < 2 || i < 2) return false;
+    const std::string type = upper(v[1]);
+    if (name == "BODY") return type == "FLEX";
+    const bool hingeDof = type == "TACH" || type == "POT" || type == "TMOTOR";
+    if (name == "SENSOR") {
+        if (i == 4 || i == 5) return type != "POS" && type != "VEL";
+        return hingeDof && i >= 6 && i <= 8;
+    }
+    if (name == "ACTUATOR") {
+        if (i == 4 || i == 5) return type != "HYDR";
+        if (i >= 6 && i <= 8) return hingeDof || type == "HYDR";
+        if (i == 11) return type != "HYDR" && type != "WHEEL";
+    }
+    if (name == "FUNC" && i < 6) return type == "TABLE" || i >= 2 + static_cast<int>(funcParams(type).size());
+    return false;
+}
+
+// Field i must be given for the card's TYPE (deck.md §1 Defaults: MASS and IXX-IZZ of a RIGID body).
+bool requiredByType(const std::string& name, const std::vector<std::string>& v, int i) {
+    return name == "BODY" && v.size() >= 2 && upper(v[1]) == "RIGID" && (i == 2 || (i >= 6 && i <= 8));
+}
+
+// The label of field i: the card name and its key fields answered so far
+// (fieldInfo, not fields[k]: a card of repeated fields has no fixed ones).
+std::string fieldLabel(const std::string& name, const CardInfo& info, const std::vector<std::string>& v, int i) {
+    std::string label = name;
+    for (int k = 0; k < i && k < 2; ++k) {
+        const FieldInfo* f = fieldInfo(info, k);
+        if (f && !v[k].empty() && f->kind != Kind::Keyword) label += " " + v[k];
+    }
+    return label;
+}
+
+}  // namespace
+
 Item Wizard::askCard(const std::string& name, const Item* old, int index) {
     const CardInfo* info = cardInfo(name);
     if (info->isText) {
@@ -140,28 +225,87 @@ Item Wizard::askCard(const std::string& name, const Item* old, int index) {
                    [](const std::string&) { return std::string(); }};
         return makeTextCard(name, ask(ui_, q));
     }
+    // A new card of repeated fields: asked as the guided setup asks it, so the
+    // count of its repeated fields follows from its other fields.
+    if (!old && info->tail) return newRepeatedCard(name);
     std::vector<std::string> v;
     int n = static_cast<int>(info->fields.size());
     if (old) n = std::max(n, static_cast<int>(old->fields.size()));
-    if (info->tail && !old) n = askCount(ui_, fmt::format("{}: number of fields", name), n, 1, 120);
     for (int i = 0; i < n; ++i) {
         const FieldInfo* f = fieldInfo(*info, i);
-        if (!f || std::string(f->name) == "6") { v.push_back(i < (old ? (int)old->fields.size() : 0) ? old->fields[i] : ""); continue; }
-        std::string label = name;
-        for (int k = 0; k < i && k < 2; ++k) if (!v[k].empty() && cardInfo(name)->fields[k].kind != Kind::Keyword) label += " " + v[k];
-        int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
-        std::optional<std::string> d;
-        if (old) d = i < static_cast<int>(old->fields.size()) ? old->fields[i] : "";
-        Question q = fieldQuestion(label, name, i, owner, d, false);
-        if (info->extension) {
-            // The simulation's checks on the card: the answers so far, the old values after.
-            std::vector<std::string> rest;
-            if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());
-            alsoCheck(q, simCheck(name, v, i, rest, old ? index : -1));
+        const std::string oldValue = old && i < static_cast<int>(old->fields.size()) ? old->fields[i] : "";
+        if (!f || std::string(f->name) == "6" || layoutBlank(name, i)) { v.push_back(oldValue); continue; }
+        if (unusedByType(name, v, i)) { v.push_back(""); continue; }
+        std::string label = fieldLabel(name, *info, v, i);
+        // An axis as the guided setup asks it: x, -y ... or three numbers.
+        const FieldInfo* next = fieldInfo(*info, i + 2);
+        if (std::string(f->name) == "AX" && next && std::string(next->name) == "AZ") {
+            std::vector<std::string> a = axis(label + ": axis", oldAxis(old, i));
+            v.insert(v.end(), a.begin(), a.end());
+            i += 2;
+            continue;
         }
+        std::optional<std::string> d;
+        if (old) d = oldValue;
+        Question q = cardField(name, v, i, label, d, old, index);
         v.push_back(ask(ui_, q));
     }
     return makeCard(name, v);
+}
+
+// The old axis of fields i..i+2 (a blank component is 0); a new card's default is x.
+std::string Wizard::oldAxis(const Item* old, int i) {
+    if (!old || i >= static_cast<int>(old->fields.size())) return "x";
+    auto comp = [&](int k) {
+        return k < static_cast<int>(old->fields.size()) && !old->fields[k].empty() ? old->fields[k] : std::string("0");
+    };
+    return fmt::format("{} {} {}", comp(i), comp(i + 1), comp(i + 2));
+}
+
+// The question of field i of card `name` in the editor (v: the answers so far).
+Question Wizard::cardField(const std::string& name, const std::vector<std::string>& v, int i, const std::string& label,
+                           const std::optional<std::string>& d, const Item* old, int index) const {
+    const FieldInfo* f = fieldInfo(*cardInfo(name), i);
+    int owner = f->refField >= 0 && f->refField < i ? toInt(v[f->refField]) : 0;
+    Question q = fieldQuestion(label, name, i, owner, d, requiredByType(name, v, i));
+    // TACH, POT, TMOTOR: BODY is a hinge and NODE one of its DOFs, asked as the guided setup asks them.
+    const bool onHinge = (name == "SENSOR" || name == "ACTUATOR") && v.size() >= 2 &&
+                         (upper(v[1]) == "TACH" || upper(v[1]) == "POT" || upper(v[1]) == "TMOTOR");
+    if (onHinge && i == 2) {
+        q = fieldQuestion(label, "HINGE", 0, 0, d);
+        q.prompt = label + (name == "SENSOR" ? " BODY: the hinge whose DOF is measured" : " BODY: the hinge whose DOF is driven");
+    } else if (onHinge && i == 3) {
+        q = fieldQuestion(label, "HSPRING", 1, toInt(v[2]), d);
+        q.prompt = fmt::format("{} NODE: the DOF of hinge {}", label, v[2]);
+    }
+    // A hinge's DOF measured or driven: the simulation's checks (POT on a SPHERE rotation).
+    if ((name == "SENSOR" || name == "ACTUATOR") && i == 3) alsoCheck(q, simCheck(name, v, i, {}, old ? index : -1));
+    // The cards of one DOF: the simulation's checks too (HSPRING, HPRESC, HINIT Q0 on a SPHERE rotation).
+    const bool oneDof = name == "HSPRING" || name == "HINIT" || name == "HPRESC";
+    if (cardInfo(name)->extension || oneDof) {
+        // The simulation's checks on the card: the answers so far, the old values after.
+        std::vector<std::string> rest;
+        if (old && i + 1 < static_cast<int>(old->fields.size())) rest.assign(old->fields.begin() + i + 1, old->fields.end());
+        alsoCheck(q, simCheck(name, v, i, rest, old ? index : -1));
+    }
+    return q;
+}
+
+// OUTPUT, FUNC, TF, ZTF, SS and USERPAR added in the editor: the questions of
+// the guided setup, which know how many repeated fields the card needs.
+Item Wizard::newRepeatedCard(const std::string& name) {
+    if (name == "OUTPUT") return makeCard("OUTPUT", askOutputNames(6));
+    if (name == "FUNC") return funcCard(newId("FUNC", context().funcs()));
+    if (name == "USERPAR") {
+        std::string id = field("USERPAR", "USERPAR", 0);
+        int np = askCount(ui_, "USERPAR " + id + ": number of real parameters", 1, 1, 600,
+                          "an integer from 1 to 600; the library reads them as p[0] ... (see treetops_user.h)");
+        std::vector<std::string> p = reals(fmt::format("USERPAR {}: the {} parameters P1 ... P{}", id, np, np), np,
+                                           "reals separated by blanks, in order");
+        p.insert(p.begin(), id);
+        return makeCard("USERPAR", p);
+    }
+    return blockCard(name, newId(name, allBlockIds(context().spec)));
 }
 
 std::vector<std::string> Wizard::axis(const std::string& prompt, const std::string& dflt) {
@@ -411,7 +555,7 @@ void Wizard::hingeDofs(int body, bool sphere, int nrot, int ntran) {
     auto rotOfSphere = [&](int dof) { return sphere && dof <= nrot; };
     if (askYesNo(ui_, label + ": springs or dampers on its DOFs (HSPRING)?", false)) {
         for (int d = 1; d <= n; ++d) {
-            if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HSPRING {} {}: spring on DOF {}?", body, d, d), true)) continue;
+            if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HSPRING {} {}: spring on DOF {} ({})?", body, d, d, dofMeaning(context().spec, body, d)), true)) continue;
             std::vector<std::string> v{str(body), str(d)};
             for (int i = 2; i < 5; ++i) v.push_back(field(fmt::format("HSPRING {} {}", body, d), "HSPRING", i));
             add(makeCard("HSPRING", v));
@@ -421,6 +565,7 @@ void Wizard::hingeDofs(int body, bool sphere, int nrot, int ntran) {
     if (askYesNo(ui_, label + ": initial conditions other than zero (HINIT)?", false)) {
         for (int d = 1; d <= n; ++d) {
             std::string l = fmt::format("HINIT {} {}", body, d);
+            ui_.say(fmt::format("{}: DOF {} is the {}", l, d, dofMeaning(context().spec, body, d)));
             std::string q0 = rotOfSphere(d) ? "" : field(l, "HINIT", 2);
             std::string u0 = field(l, "HINIT", 3);
             given[d] = {!q0.empty(), !u0.empty()};
@@ -429,7 +574,7 @@ void Wizard::hingeDofs(int body, bool sphere, int nrot, int ntran) {
     }
     if (!askYesNo(ui_, label + ": prescribed motion (HPRESC)?", false)) return;
     for (int d = 1; d <= n; ++d) {
-        if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HPRESC {} {}: prescribe DOF {}?", body, d, d), true)) continue;
+        if (rotOfSphere(d) || !askYesNo(ui_, fmt::format("HPRESC {} {}: prescribe DOF {} ({})?", body, d, d, dofMeaning(context().spec, body, d)), true)) continue;
         std::string l = fmt::format("HPRESC {} {}", body, d);
         auto g = given[d];
         std::string mode = field(l, "HPRESC", 2, 0, {}, false, [g](const std::string& a) -> std::string {
@@ -493,7 +638,9 @@ void Wizard::connections() {
     }
 }
 
-void Wizard::askFunc(int id) {
+void Wizard::askFunc(int id) { add(funcCard(id)); }
+
+Item Wizard::funcCard(int id) {
     std::string l = "FUNC " + str(id);
     std::string type = upper(field(l, "FUNC", 1));
     std::vector<std::string> v{str(id), type};
@@ -534,7 +681,7 @@ void Wizard::askFunc(int id) {
             v.push_back(x);
         }
     }
-    add(makeCard("FUNC", v));
+    return makeCard("FUNC", v);
 }
 
 void Wizard::functions() {
@@ -555,7 +702,10 @@ void Wizard::sensors() {
             Question h = fieldQuestion(l, "HINGE", 0);
             h.prompt = l + " BODY: the hinge whose DOF is measured";
             v[2] = ask(ui_, h);
-            v[3] = field(l + " NODE (the DOF)", "HSPRING", 1, toInt(v[2]));
+            Question dof = fieldQuestion(l, "HSPRING", 1, toInt(v[2]));
+            dof.prompt = fmt::format("{} NODE: the DOF of hinge {} measured", l, v[2]);
+            alsoCheck(dof, simCheck("SENSOR", {v[0], v[1], v[2]}, 3));   // POT: not a SPHERE rotation
+            v[3] = ask(ui_, dof);
         } else {
             v[2] = field(l, "SENSOR", 2, 0, {}, true);
             v[3] = field(l, "SENSOR", 3, toInt(v[2]), std::string("0"));
@@ -624,7 +774,9 @@ void Wizard::actuators() {
             Question h = fieldQuestion(l, "HINGE", 0);
             h.prompt = l + " BODY: the hinge whose DOF is driven";
             v[2] = ask(ui_, h);
-            v[3] = field(l + " NODE (the DOF)", "HSPRING", 1, toInt(v[2]));
+            Question dof = fieldQuestion(l, "HSPRING", 1, toInt(v[2]));
+            dof.prompt = fmt::format("{} NODE: the DOF of hinge {} driven", l, v[2]);
+            v[3] = ask(ui_, dof);
         } else {
             v[2] = field(l, "ACTUATOR", 2, 0, {}, true);
             v[3] = field(l, "ACTUATOR", 3, toInt(v[2]), std::string("0"));
@@ -661,51 +813,75 @@ void Wizard::controller() {
             userBlock();
             continue;
         }
-        int id = newId(card, allBlockIds(context().spec));
-        std::string l = card + " " + str(id);
-        std::vector<std::string> v{str(id)};
-        if (card == "TF" || card == "ZTF") {
-            std::string nn = field(l, card, 1);
-            std::string nd = field(l, card, 2, 0, {}, false, [nn](const std::string& a) {
-                return toInt(a) >= toInt(nn) ? "" : "NDEN must be at least NNUM";
-            });
-            v.push_back(nn);
-            v.push_back(nd);
-            v.push_back(card == "ZTF" ? field(l, card, 3) : "");
-            v.resize(6);
-            std::vector<std::string> num = reals(l + ": numerator coefficients, highest power first", toInt(nn) + 1, "reals separated by blanks");
-            std::vector<std::string> den;
-            for (;;) {
-                den = reals(l + ": denominator coefficients, highest power first", toInt(nd) + 1, "the first must not be 0");
-                double lead = 0;
-                parseReal(den[0], lead);
-                if (lead != 0) break;
-                ui_.error("the leading denominator coefficient must not be 0");
-            }
-            v.insert(v.end(), num.begin(), num.end());
-            v.insert(v.end(), den.begin(), den.end());
-        } else if (card == "SS") {
-            for (int i = 1; i < 5; ++i) v.push_back(field(l, "SS", i));
-            v.resize(6);
-            int nx = toInt(v[1]), nu = toInt(v[2]), ny = toInt(v[3]);
-            for (auto [m, r, c] : {std::tuple{"A", nx, nx}, {"B", nx, nu}, {"C", ny, nx}, {"D", ny, nu}}) {
-                if (r * c == 0) continue;
-                std::vector<std::string> x = reals(fmt::format("{}: matrix {} ({}x{}), row by row", l, m, r, c), r * c, "reals separated by blanks");
-                v.insert(v.end(), x.begin(), x.end());
-            }
-        } else if (card == "LIMIT") {
-            std::string lo = field(l, "LIMIT", 1, 0, {}, true);
-            std::string hi = field(l, "LIMIT", 2, 0, {}, true, [lo](const std::string& a) {
-                double a1 = 0, b1 = 0;
-                parseReal(lo, a1);
-                parseReal(a, b1);
-                return b1 > a1 ? "" : "UPPER must be greater than LOWER";
-            });
-            v.push_back(lo);
-            v.push_back(hi);
-        }
-        add(makeCard(card, v));
+        add(blockCard(card, newId(card, allBlockIds(context().spec))));
     }
+}
+
+// The most coefficients of one block treeset asks for (typed on one line each matrix).
+constexpr long long kMaxTypedCoefficients = 10000;
+
+// A TF, ZTF, SS, SUM or LIMIT block: its sizes, then as many coefficients as they call for.
+Item Wizard::blockCard(const std::string& card, int id) {
+    std::string l = card + " " + str(id);
+    std::vector<std::string> v{str(id)};
+    if (card == "TF" || card == "ZTF") {
+        std::string nn = field(l, card, 1);
+        std::string nd = field(l, card, 2, 0, {}, false, [nn](const std::string& a) -> std::string {
+            if (toInt(a) < toInt(nn)) return "NDEN must be at least NNUM";
+            const long long n = static_cast<long long>(toInt(nn)) + toInt(a) + 2;
+            return n <= kMaxTypedCoefficients ? "" : fmt::format("NNUM {} and NDEN {} make {} coefficients, more than the {} "
+                                                                 "treeset asks for: write this card in an editor",
+                                                                 nn, a, n, kMaxTypedCoefficients);
+        });
+        v.push_back(nn);
+        v.push_back(nd);
+        v.push_back(card == "ZTF" ? field(l, card, 3) : "");
+        v.resize(6);
+        std::vector<std::string> num = reals(l + ": numerator coefficients, highest power first", toInt(nn) + 1, "reals separated by blanks");
+        std::vector<std::string> den;
+        for (;;) {
+            den = reals(l + ": denominator coefficients, highest power first", toInt(nd) + 1, "the first must not be 0");
+            double lead = 0;
+            parseReal(den[0], lead);
+            if (lead != 0) break;
+            ui_.error("the leading denominator coefficient must not be 0");
+        }
+        v.insert(v.end(), num.begin(), num.end());
+        v.insert(v.end(), den.begin(), den.end());
+    } else if (card == "SS") {
+        for (int i = 1; i < 5; ++i) {
+            // The matrices are typed here: their size, counted in 64 bits, is bounded (manual/treeset.md).
+            // Each size is checked with the sizes not yet given at their least (1), so that some answer always fits.
+            Validator sized = [i, v](const std::string& a) -> std::string {
+                long long x = i == 1 ? toInt(a) : toInt(v[1]), u = i == 2 ? toInt(a) : i > 2 ? toInt(v[2]) : 1,
+                          y = i == 3 ? toInt(a) : 1;
+                if (i == 4) return "";
+                const long long n = x * x + x * u + y * x + y * u;
+                return n <= kMaxTypedCoefficients ? "" : fmt::format("NX {}, NU {}, NY {} make {} matrix entries, more than the {} "
+                                                                     "treeset asks for: write this SS card in an editor",
+                                                                     x, u, y, n, kMaxTypedCoefficients);
+            };
+            v.push_back(field(l, "SS", i, 0, {}, false, sized));
+        }
+        v.resize(6);
+        int nx = toInt(v[1]), nu = toInt(v[2]), ny = toInt(v[3]);
+        for (auto [m, r, c] : {std::tuple{"A", nx, nx}, {"B", nx, nu}, {"C", ny, nx}, {"D", ny, nu}}) {
+            if (r * c == 0) continue;
+            std::vector<std::string> x = reals(fmt::format("{}: matrix {} ({}x{}), row by row", l, m, r, c), r * c, "reals separated by blanks");
+            v.insert(v.end(), x.begin(), x.end());
+        }
+    } else if (card == "LIMIT") {
+        std::string lo = field(l, "LIMIT", 1, 0, {}, true);
+        std::string hi = field(l, "LIMIT", 2, 0, {}, true, [lo](const std::string& a) {
+            double a1 = 0, b1 = 0;
+            parseReal(lo, a1);
+            parseReal(a, b1);
+            return b1 > a1 ? "" : "UPPER must be greater than LOWER";
+        });
+        v.push_back(lo);
+        v.push_back(hi);
+    }
+    return makeCard(card, v);
 }
 
 // A USER block (deck.md §6): USER, optional USERPAR and the USERLIB card,
@@ -808,25 +984,53 @@ void Wizard::run_() {
     add(makeCard("TIME", {t0, tf, dt}));
 }
 
+namespace {
+
+// Output names a misspelt one may have meant: coordinates and rates, signals, ENERGY ...
+std::vector<std::string> outputCandidates(const ModelSpec& spec) {
+    std::vector<std::string> v{"ENERGY", "WORK", "HX", "HY", "HZ", "PX", "PY", "PZ"};
+    for (const HingeSpec& h : spec.hinges) {
+        int n = hingeNRot(spec, h) + hingeNTran(spec, h.id);
+        for (int d = 1; d <= n; ++d)
+            for (const char* q : {"Q", "U"}) v.push_back(fmt::format("H{}.{}{}", h.id, q, d));
+    }
+    for (const SensorSpec& x : spec.sensors) v.push_back(fmt::format("S{}", x.id));
+    for (const ActuatorSpec& x : spec.actuators) v.push_back(fmt::format("A{}", x.id));
+    for (const FuncSpec& x : spec.funcs) v.push_back(fmt::format("F{}", x.id));
+    return v;
+}
+
+}  // namespace
+
+// Output names, checked against the model; at most `max` (0: any number).
+std::vector<std::string> Wizard::askOutputNames(size_t max) {
+    auto spec = std::make_shared<ModelSpec>(context().spec);
+    Question q{max ? fmt::format("OUTPUT: up to {} names to print, separated by blanks", max)
+                   : "OUTPUT: names to print, separated by blanks (empty line: done)",
+               "H<k>.Q<i>, H<k>.U<i>, B<k>.X, N<k>.<n>.X, S<id>, F<id>, A<id>, ENERGY, WORK, HX, PX ...; "
+               "without OUTPUT cards every coordinate and rate is printed", "", {},
+               [spec, max](const std::string& a) -> std::string {
+                   std::istringstream in(a);
+                   size_t n = 0;
+                   for (std::string w; in >> w; ++n) {
+                       std::optional<OutputName> o = parseOutputName(w);
+                       if (!o || w.size() > 12) return fmt::format("\"{}\" is no output name{}", w, didYouMean(w, outputCandidates(*spec)));
+                       std::string why = outputNameProblem(*spec, *o);
+                       if (!why.empty()) return fmt::format("{}: {}", w, why);
+                   }
+                   if (max && n == 0) return "at least one name is required";
+                   if (max && n > max) return fmt::format("one OUTPUT card holds at most {} names, got {}: add another card for the rest", max, n);
+                   return "";
+               }, max ? "" : "done"};
+    std::istringstream in(ask(ui_, q));
+    std::vector<std::string> names;
+    for (std::string w; in >> w;) names.push_back(upper(w));
+    return names;
+}
+
 void Wizard::outputs() {
     for (;;) {
-        auto spec = std::make_shared<ModelSpec>(context().spec);
-        Question q{"OUTPUT: names to print, separated by blanks (empty line: done)",
-                   "H<k>.Q<i>, H<k>.U<i>, B<k>.X, N<k>.<n>.X, S<id>, F<id>, A<id>, ENERGY, WORK, HX, PX ...; "
-                   "without OUTPUT cards every coordinate and rate is printed", "", {},
-                   [spec](const std::string& a) -> std::string {
-                       std::istringstream in(a);
-                       for (std::string w; in >> w;) {
-                           std::optional<OutputName> o = parseOutputName(w);
-                           if (!o || w.size() > 12) return fmt::format("\"{}\" is no output name", w);
-                           std::string why = outputNameProblem(*spec, *o);
-                           if (!why.empty()) return fmt::format("{}: {}", w, why);
-                       }
-                       return "";
-                   }, "done"};
-        std::istringstream in(ask(ui_, q));
-        std::vector<std::string> names;
-        for (std::string w; in >> w;) names.push_back(upper(w));
+        std::vector<std::string> names = askOutputNames(0);
         if (names.empty()) return;
         for (size_t i = 0; i < names.size(); i += 6)
             add(makeCard("OUTPUT", std::vector<std::string>(names.begin() + i, names.begin() + std::min(names.size(), i + 6))));

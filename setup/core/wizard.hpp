@@ -14,6 +14,10 @@
 
 namespace tt::setup {
 
+// What DOF `dof` of hinge `hinge` is: "rotation about x", "translation along
+// (1, 1, 0)", "SPHERE rotation, rate about the body's y axis ..."; "" when none.
+std::string dofMeaning(const ModelSpec& spec, int hinge, int dof);
+
 class Wizard {
 public:
     Wizard(Document& doc, Asker& ui) : doc_(doc), ui_(ui) {}
@@ -34,6 +38,13 @@ public:
 
     // One function generator (also used inline by prescribed motion).
     void askFunc(int id);
+    Item funcCard(int id);
+    // A TF, ZTF, SS, SUM or LIMIT block card, its coefficients counted from its sizes.
+    Item blockCard(const std::string& card, int id);
+    // A new card of repeated fields (OUTPUT, FUNC, TF, ZTF, SS, USERPAR).
+    Item newRepeatedCard(const std::string& name);
+    // Output names checked against the model, at most `max` of them (0: any).
+    std::vector<std::string> askOutputNames(size_t max);
 
     // The cards added or replaced since the last check (Document::unit()):
     // validates the whole model and shows at once the problems located at
@@ -88,6 +99,10 @@ private:
     Validator simCheck(const std::string& name, const std::vector<std::string>& sofar, int i,
                        const std::vector<std::string>& rest = {}, int index = -1) const;
     void userBlock();
+    // The editor's question for field i of `name` (v: the answers so far).
+    Question cardField(const std::string& name, const std::vector<std::string>& v, int i, const std::string& label,
+                       const std::optional<std::string>& d, const Item* old, int index) const;
+    static std::string oldAxis(const Item* old, int i);
     int add(Item card);   // doc_.add, then checkUnit()
 
     std::vector<std::string> axis(const std::string& prompt, const std::string& dflt);
