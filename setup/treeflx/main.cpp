@@ -16,6 +16,7 @@
 #include <vector>
 #include <unistd.h>
 #include <fmt/format.h>
+#include "util/guard.hpp"
 #include "deck/format.hpp"
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
@@ -312,7 +313,7 @@ void checkOutputPath(const Options& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int programMain(int argc, char** argv) {
     Options opts;
     Job job;
     try {
@@ -350,4 +351,9 @@ int main(int argc, char** argv) {
         return 1;
     }
     return 0;
+}
+
+// Whatever is thrown ends the program with a message and a documented status.
+int main(int argc, char** argv) {
+    return tt::guardedMain("treeflx", [&] { return programMain(argc, argv); });
 }

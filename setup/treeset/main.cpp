@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 #include <unistd.h>
+#include "util/guard.hpp"
 #include "core/session.hpp"
 
 int rewriteDeck(int argc, char** argv);
@@ -25,7 +26,7 @@ constexpr const char* kUsage =
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int programMain(int argc, char** argv) {
     if (argc >= 2 && std::strcmp(argv[1], "--rewrite") == 0) return rewriteDeck(argc, argv);
     bool plain = false;
     tt::setup::RecoverMode mode = tt::setup::RecoverMode::Ask;
@@ -58,4 +59,9 @@ int main(int argc, char** argv) {
                      "TERM=xterm, for the full screen; --plain asks for this mode)\n";
     }
     return plainMode(deck, mode);
+}
+
+// Whatever is thrown ends the program with a message and a documented status.
+int main(int argc, char** argv) {
+    return tt::guardedMain("treeset", [&] { return programMain(argc, argv); });
 }

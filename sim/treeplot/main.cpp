@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "util/guard.hpp"
 #include "plot.hpp"
 #include "util/files.hpp"
 
@@ -149,7 +150,7 @@ int draw(const tp::Plot& p, const Options& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int programMain(int argc, char** argv) {
     Options o;
     if (const std::string err = parseArgs(argc, argv, o); !err.empty()) return usageError(err);
     if (o.help) {
@@ -176,4 +177,9 @@ int main(int argc, char** argv) {
         return 1;
     }
     return draw(makePlot(t, o, cols), o);
+}
+
+// Whatever is thrown ends the program with a message and a documented status.
+int main(int argc, char** argv) {
+    return tt::guardedMain("treeplot", [&] { return programMain(argc, argv); });
 }

@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
+#include "util/guard.hpp"
 #include "deck/deck.hpp"
 #include "deck/document.hpp"
 #include "dyn/model.hpp"
@@ -221,7 +222,7 @@ int runProgram(const std::vector<std::string>& args) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int programMain(int argc, char** argv) {
     std::string deckPath, prefix;
     bool check = false, plot = false;
     ProgressMode progressMode = ProgressMode::Auto;
@@ -365,4 +366,9 @@ int main(int argc, char** argv) {
               << (spec.linear && lin.failure.empty() ? " and " + linPath + " and " + mPath : std::string()) << "\n";
     if (spec.linear && !lin.failure.empty()) return 1;
     return 0;
+}
+
+// Whatever is thrown ends the program with a message and a documented status.
+int main(int argc, char** argv) {
+    return tt::guardedMain("treetops", [&] { return programMain(argc, argv); });
 }
