@@ -1,4 +1,5 @@
 #include "core/runner.hpp"
+#include "util/files.hpp"
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -116,14 +117,10 @@ bool Run::start(const Document& doc, const std::string& program, std::string& wh
     prefix_ = prefixOf(deck.lexically_normal().string());
     copyName_ = ".treeset-run-" + std::to_string(::getpid()) + ".dat";
     copy_ = (dir / copyName_).string();
-    {
-        std::ofstream out(copy_, std::ios::binary | std::ios::trunc);
-        out << doc.text();
-        if (!out) {
-            why = "cannot write the copy " + copy_;
-            fs::remove(copy_, ec);
-            return false;
-        }
+    // a new file through a private temporary name: a link planted at the name is replaced, never followed
+    if (const std::string err = writeFileAtomic(copy_, doc.text()); !err.empty()) {
+        why = "cannot write the copy " + copy_ + ": " + err;
+        return false;
     }
     ModelSpec spec = doc.spec();
     t0_ = spec.time ? spec.time->t0 : 0;

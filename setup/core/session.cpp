@@ -8,6 +8,7 @@
 #include <sstream>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -43,7 +44,7 @@ extern "C" void onCrash(int sig) {
     line[n++] = '\n';
     if (gCrashCleanup) gCrashCleanup();
     if (gJournalPath[0] && gJournalOk) {
-        int fd = ::open(gJournalPath, O_WRONLY | O_APPEND | O_CREAT, 0644);
+        int fd = ::open(gJournalPath, O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
         if (fd >= 0) {
             ssize_t w = ::write(fd, line, n);
             (void)w;
@@ -70,12 +71,25 @@ void setCrashCleanup(void (*cleanup)()) { gCrashCleanup = cleanup; }
 
 Journal::Journal(std::string deckPath) : path_(deckPath + ".journal"), deck_(std::move(deckPath)) {}
 
+// Appends never follow a symbolic link planted at the journal's name (O_NOFOLLOW):
+// such a journal counts as one that cannot be written.
 void Journal::append(const std::string& line) {
     if (disabled_) return;
-    std::ofstream out(path_, std::ios::app | std::ios::binary);
-    out << line << '\n';
-    out.flush();
-    if (!out) {
+    const std::string text = line + '\n';
+    bool written = false;
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+        size_t done = 0;
+        while (done < text.size()) {
+            const ssize_t w = ::write(fd, text.data() + done, text.size() - done);
+            if (w < 0 && errno == EINTR) continue;
+            if (w <= 0) break;
+            done += static_cast<size_t>(w);
+        }
+        written = done == text.size();
+        written = ::close(fd) == 0 && written;
+    }
+    if (!written) {
         ok_ = false;
         gJournalOk = 0;
     }

@@ -143,3 +143,19 @@ check treeset_ss_size_64bit "grep -q '^error: NX 65536, NU 1, NY 1 make 42950983
     "$(grep -n 'error\|SS 1' big.log | head -5)"
 check treeset_tf_size_64bit "grep -q '^error: NNUM 0 and NDEN 2147483647 make 2147483649 coefficients, more than the 10000' big.log" \
     "$(grep -n 'error\|TF' big.log | head -5)"
+
+# --- links planted at treeset's own file names are never followed ------------
+# The journal (appended) and the run copy .treeset-run-<pid>.dat (the pid is the
+# shell's own, kept by exec) each get a link to a victim file that must not change.
+cp "$P" link.dat
+echo "victim, unchanged" > victim.txt
+cp victim.txt victim.saved
+ln -s planted.txt link.dat.journal   # dangling: an append through it would create planted.txt
+printf '%s\n' "delete 7" | "$BIN/treeset" --plain link.dat > link.log 2>&1
+check treeset_journal_link_not_followed "[ ! -e planted.txt ] && [ ! -L link.dat.journal ] && grep -qx 'delete 7' link.dat.journal" \
+    "$(ls -l; cat link.log)"
+rm -f link.dat.journal
+cp "$P" runlink.dat
+printf '%s\n' run quit | bash -c 'ln -s victim.txt .treeset-run-$$.dat; exec "$0" --plain --fresh runlink.dat' "$BIN/treeset" > runlink.log 2>&1
+check treeset_run_copy_link_not_followed "cmp -s victim.txt victim.saved && [ -s runlink.csv ]" \
+    "$(cat victim.txt; tail -5 runlink.log)"
