@@ -16,6 +16,18 @@ inline constexpr int kFieldWidth = 12;
 inline constexpr int kNameWidth = 8;
 inline constexpr int kFixedWidth = kNameWidth + kFieldsPerLine * kFieldWidth;  // 80
 
+// Size limits (manual/limits.md §8, deck reference): checked before anything is
+// allocated or counted from them.
+inline constexpr int kMaxSSSize = 1000;          // SS NX, NU, NY
+inline constexpr int kMaxTFDegree = 100;         // TF/ZTF NNUM, NDEN
+inline constexpr int kMaxUserSize = 1000;        // USER NIN, NOUT, NSTATE
+// The reader's limits: one line, one file, the whole deck with its INCLUDEs.
+inline constexpr long kMaxLineBytes = 4096;
+inline constexpr long kMaxFileBytes = 64L << 20;
+inline constexpr long kMaxDeckBytes = 256L << 20;
+inline constexpr long kMaxDeckLines = 4000000;
+inline constexpr int kMaxIncludedFiles = 1000;   // INCLUDEs read, a file read twice counting twice
+
 enum class LineKind {
     Blank,         // empty or only blanks
     Comment,       // '$' in column 1

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <fmt/format.h>
 #include "deck/deck.hpp"
 #include "deck/document.hpp"
@@ -30,29 +33,43 @@ std::string trimmed(std::string_view s) {
     return std::string(s.substr(b, e - b + 1));
 }
 
+std::string sizeWhy(long size, long limit) {
+    if (limit < kMaxFileBytes)
+        return fmt::format("the deck and its INCLUDE files would exceed {} bytes in all (split the model, or INCLUDE "
+                           "a file once)", kMaxDeckBytes);
+    return fmt::format("{} bytes or more, above the limit of {} bytes per file", size, kMaxFileBytes);
+}
+
 std::string rtrimmed(const std::string& s) {
     size_t e = s.find_last_not_of(' ');
     return e == std::string::npos ? std::string() : s.substr(0, e + 1);
 }
 
-bool readWholeFile(const std::string& path, std::string& content, std::string& why) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) {
-        why = "is a directory";
-        return false;
-    }
-    FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) {
+// Reads a regular file of at most `limit` bytes. O_NONBLOCK so that opening a
+// FIFO never blocks; fstat before reading, so that a device (/dev/zero) or a
+// FIFO is refused instead of read without end.
+bool readWholeFile(const std::string& path, long limit, std::string& content, std::string& why) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
         why = std::strerror(errno);
         return false;
     }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) why = std::strerror(errno);
+    else if (S_ISDIR(st.st_mode)) why = "is a directory";
+    else if (!S_ISREG(st.st_mode)) why = "not a regular file (a device, FIFO or socket); a deck and its INCLUDEs must be regular files";
+    else if (st.st_size > limit) why = sizeWhy(static_cast<long>(st.st_size), limit);
     char buf[65536];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) content.append(buf, n);
-    bool failed = std::ferror(f);
-    std::fclose(f);
-    if (failed) why = "read error";
-    return !failed;
+    while (why.empty()) {
+        const ssize_t n = ::read(fd, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) why = std::strerror(errno);
+        if (n <= 0) break;
+        content.append(buf, static_cast<size_t>(n));
+        if (static_cast<long>(content.size()) > limit) why = sizeWhy(static_cast<long>(content.size()), limit);  // it grew
+    }
+    ::close(fd);
+    return why.empty();
 }
 
 std::string canonicalOf(const std::string& path) {
@@ -81,10 +98,14 @@ private:
     void sliceFixed(Card& card, const Line& line, const std::string& file, size_t from);
     void sliceFree(Card& card, const Line& line, const std::string& file, size_t from);
     bool checkCharacters(const std::string& file, const Line& line);
+    std::vector<Line> splitLines(const std::string& path, const std::string& content, std::vector<bool>& tooLong);
 
     Deck& deck_;
     Diagnostics& diags_;
     std::vector<std::pair<std::string, std::string>> stack_;  // canonical, path
+    long bytesRead_ = 0, linesRead_ = 0;   // over all files, for the deck limits
+    int filesIncluded_ = 0;
+    bool stopped_ = false;                 // a deck limit was reached: read no more INCLUDEs
 };
 
 void Reader::readFile(const std::string& path, int depth, const SourceLoc* includedAt) {
@@ -97,8 +118,18 @@ void Reader::readFile(const std::string& path, int depth, const SourceLoc* inclu
         diags_.error(*includedAt, fmt::format("INCLUDE cycle: {}{}", cycle, path));
         return;
     }
+    if (includedAt && stopped_) return;
+    if (includedAt && ++filesIncluded_ > kMaxIncludedFiles) {
+        // counted with repeats, so a fan-out of INCLUDEs (no cycle) ends here quickly
+        diags_.error(*includedAt, fmt::format("more than {} INCLUDE files read (a file INCLUDEd n times counts n "
+                                              "times): \"{}\" is not read; INCLUDE each file once", kMaxIncludedFiles, path));
+        stopped_ = true;
+        return;
+    }
     std::string content, why;
-    if (!readWholeFile(path, content, why)) {
+    const long budget = std::min(kMaxFileBytes, kMaxDeckBytes - bytesRead_);
+    if (!readWholeFile(path, budget, content, why)) {
+        if (budget < kMaxFileBytes && why == sizeWhy(0, budget)) stopped_ = true;   // the deck's byte budget is spent
         if (includedAt) diags_.error(*includedAt, fmt::format("cannot read INCLUDE file \"{}\": {}", path, why));
         else diags_.error({}, fmt::format("cannot read deck \"{}\": {}", path, why));
         if (deck_.files.empty()) deck_.files.push_back({path, "", depth, {}});
@@ -106,22 +137,18 @@ void Reader::readFile(const std::string& path, int depth, const SourceLoc* inclu
     }
     int fileIndex = static_cast<int>(deck_.files.size());
     deck_.files.push_back({path, canonical, depth, {}});
-    // Split into lines; a final line ending does not start another line.
-    std::vector<Line> lines;
-    size_t start = 0;
-    while (start < content.size()) {
-        size_t nl = content.find('\n', start);
-        size_t end = nl == std::string::npos ? content.size() : nl;
-        Line line;
-        line.text = content.substr(start, end - start);
-        line.number = static_cast<int>(lines.size()) + 1;
-        lines.push_back(std::move(line));
-        start = end + 1;
-    }
-    deck_.files[fileIndex].lines = std::move(lines);
+    bytesRead_ += static_cast<long>(content.size());
+    std::vector<bool> tooLong;
+    deck_.files[fileIndex].lines = splitLines(path, content, tooLong);
+    content = std::string();
     stack_.push_back({canonical, path});
     Open open;
     for (int li = 0; li < static_cast<int>(deck_.files[fileIndex].lines.size()); ++li) {
+        if (tooLong[static_cast<size_t>(li)]) {   // reported by splitLines; its card is not read
+            deck_.files[fileIndex].lines[li].kind = LineKind::Bad;
+            open = Open{};
+            continue;
+        }
         readLine(fileIndex, li, open);
         int ci = open.card;
         const Line& line = deck_.files[fileIndex].lines[li];
@@ -131,6 +158,37 @@ void Reader::readFile(const std::string& path, int depth, const SourceLoc* inclu
         }
     }
     stack_.pop_back();
+}
+
+// Splits a file into lines; a final line ending does not start another line. A
+// line longer than kMaxLineBytes is cut there and flagged in `tooLong`; past
+// kMaxDeckLines lines in all, the rest of the file is left out.
+std::vector<Line> Reader::splitLines(const std::string& path, const std::string& content, std::vector<bool>& tooLong) {
+    std::vector<Line> lines;
+    size_t start = 0;
+    while (start < content.size()) {
+        if (++linesRead_ > kMaxDeckLines) {
+            diags_.error({path, static_cast<int>(lines.size()) + 1, 1},
+                         fmt::format("more than {} lines in the deck and its INCLUDE files: the rest is not read "
+                                     "(split the model)", kMaxDeckLines));
+            stopped_ = true;
+            break;
+        }
+        size_t nl = content.find('\n', start);
+        size_t end = nl == std::string::npos ? content.size() : nl;
+        Line line;
+        line.number = static_cast<int>(lines.size()) + 1;
+        const bool cut = end - start > static_cast<size_t>(kMaxLineBytes);
+        line.text = content.substr(start, cut ? static_cast<size_t>(kMaxLineBytes) : end - start);
+        if (cut)
+            diags_.error({path, line.number, static_cast<int>(kMaxLineBytes) + 1},
+                         fmt::format("line longer than {} characters (the limit of a free-field line): split it with "
+                                     "\"+,\" continuation lines", kMaxLineBytes));
+        tooLong.push_back(cut);
+        lines.push_back(std::move(line));
+        start = end + 1;
+    }
+    return lines;
 }
 
 // §1: TABs, other control characters and non-ASCII bytes are errors.
@@ -198,13 +256,14 @@ void Reader::startCard(int fileIndex, int lineIndex, Open& open, bool bad) {
     } else {
         // Fixed format: the name fills columns 1-8, fields start in column 9.
         size_t stray = text.find_first_not_of(' ', n);
-        if (stray != std::string::npos && stray < static_cast<size_t>(kNameWidth)) {
+        // a line with a bad character has its one error already (one per line, not per TAB)
+        if (!bad && stray != std::string::npos && stray < static_cast<size_t>(kNameWidth)) {
             diags_.error({df.path, line.number, static_cast<int>(stray) + 1},
                          fmt::format("{} card: unexpected \"{}\" in column {}: the card name takes columns 1-8 "
                                      "and the first field starts in column 9 (or write {},... in free field)",
                                      card.name, text[stray], stray + 1, card.name));
             card.bad = true;
-        } else if (line.text.size() > static_cast<size_t>(kFixedWidth)) {
+        } else if (!bad && line.text.size() > static_cast<size_t>(kFixedWidth)) {
             // §1: the length counts trailing blanks too
             diags_.error({df.path, line.number, kFixedWidth + 1},
                          fmt::format("{} card: line longer than 80 columns in fixed format {}", card.name,
@@ -247,11 +306,11 @@ void Reader::continueCard(int fileIndex, int lineIndex, Open& open, bool bad) {
         return;
     }
     size_t comma = text.find(',');
-    if (comma != std::string::npos && comma < static_cast<size_t>(kNameWidth)) {
+    if (!bad && comma != std::string::npos && comma < static_cast<size_t>(kNameWidth)) {
         diags_.error({df.path, line.number, static_cast<int>(comma) + 1},
                      fmt::format("{} card: a free-field continuation line starts with \"+,\"", card.name));
         card.bad = true;
-    } else if (line.text.size() > static_cast<size_t>(kFixedWidth)) {
+    } else if (!bad && line.text.size() > static_cast<size_t>(kFixedWidth)) {
         diags_.error({df.path, line.number, kFixedWidth + 1},
                      fmt::format("{} card: continuation line longer than 80 columns in fixed format {}", card.name,
                                  text.size() > static_cast<size_t>(kFixedWidth)

@@ -433,6 +433,10 @@ void transferFunction(CardFields& c, TFSpec& tf) {
     if (tf.nnum < 0) c.fieldError(1, "NNUM", fmt::format("expected a degree >= 0, got \"{}\"", c.raw(1)));
     if (tf.nden < 0) c.fieldError(2, "NDEN", fmt::format("expected a degree >= 0, got \"{}\"", c.raw(2)));
     if (tf.nnum < 0 || tf.nden < 0) return;
+    if (tf.nden > kMaxTFDegree) {   // checked before any count is formed from it
+        c.fieldError(2, "NDEN", fmt::format("expected a degree of at most {}, got {}", kMaxTFDegree, c.raw(2)));
+        return;
+    }
     if (tf.nnum > tf.nden)
         c.fieldError(1, "NNUM", fmt::format("the numerator degree {} exceeds the denominator degree {}", tf.nnum, tf.nden));
     int nn = tf.nnum + 1, nd = tf.nden + 1;
@@ -474,8 +478,10 @@ void buildSS(CardFields& c, ModelSpec& s) {
     bool sizesOk = true;
     const int sizes[] = {m.nx, m.nu, m.ny};
     for (int i = 1; i <= 3; ++i) {
-        if (sizes[i - 1] >= 0) continue;
-        c.fieldError(i, fieldName(*c.def(), i), fmt::format("expected a size >= 0, got \"{}\"", c.raw(i)));
+        if (sizes[i - 1] >= 0 && sizes[i - 1] <= kMaxSSSize) continue;
+        c.fieldError(i, fieldName(*c.def(), i),
+                     sizes[i - 1] < 0 ? fmt::format("expected a size >= 0, got \"{}\"", c.raw(i))
+                                      : fmt::format("expected a size of at most {}, got {}", kMaxSSSize, c.raw(i)));
         sizesOk = false;
     }
     if (m.period < 0) c.fieldError(4, "PERIOD", fmt::format("expected 0 (continuous) or a sample period > 0, got \"{}\"", c.raw(4)));
@@ -532,6 +538,8 @@ void buildUser(CardFields& c, ModelSpec& s) {
     for (int i = 1; i <= 3; ++i)
         if (counts[i - 1] < 0)
             c.fieldError(i, fieldName(*c.def(), i), fmt::format("expected a count >= 0, got \"{}\"", c.raw(i)));
+        else if (counts[i - 1] > kMaxUserSize)
+            c.fieldError(i, fieldName(*c.def(), i), fmt::format("expected a count of at most {}, got {}", kMaxUserSize, c.raw(i)));
     if (u.feedthru != 0 && u.feedthru != 1)
         c.fieldError(5, "FEEDTHRU", fmt::format("expected 0 or 1, got \"{}\"", c.raw(5)));
     u.src = c.origin();
@@ -828,8 +836,8 @@ ModelSpec buildSpec(const Deck& deck, Diagnostics& diags) {
         if (diags.errorCount() > errorsBefore) refused.insert({card.loc.file, card.loc.line});
     }
     dropRefused(spec, refused);
-    bool topRead = !deck.files.empty() && !deck.files[0].canonical.empty();
-    if (topRead && once["TIME"].line == 0)
+    spec.topRead = !deck.files.empty() && !deck.files[0].canonical.empty();
+    if (spec.topRead && once["TIME"].line == 0)
         diags.error(spec.topFile, "missing TIME card (TIME T0 TF PRINTDT is required)");
     return spec;
 }

@@ -336,6 +336,7 @@ struct ModelSpec {
     std::string title;
     SourceLoc titleLoc;
     SourceLoc topFile;       // line 1 of the top file: where "missing X" errors point
+    bool topRead = true;     // false when the top file could not be read (its one error says why)
     std::string deckDir;     // folder of the top file
 
     std::vector<BodySpec> bodies;

@@ -5,6 +5,7 @@
 #include "model/validate.hpp"
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -760,6 +761,56 @@ void checkBlocks(Ctx& c) {
 
 // ---------------------------------------------------------- run control (§7)
 
+// "" when a run over [T0, TF] can take intervals of `dt` (a step, print interval
+// or sample period) at most `cap` times, each advancing t; else the reason.
+std::string intervalProblem(const TimeSpec& t, double dt, double cap, const char* what) {
+    if (!(t.tf > t.t0) || !(dt > 0) || !std::isfinite(dt)) return "";   // reported elsewhere
+    const double span = t.tf - t.t0, tmax = std::max(std::abs(t.t0), std::abs(t.tf));
+    if (dt < std::numeric_limits<double>::min())
+        return fmt::format("{} {:.3g} is below the smallest normal number 2.2e-308", what, dt);
+    if (dt < kMinRelativeStep * tmax)
+        return fmt::format("{} {:.3g} is too small to advance the time at |t| = {:.6g} (it must be at least "
+                           "{:g} x max(|T0|, |TF|) = {:.3g})", what, dt, tmax, kMinRelativeStep, kMinRelativeStep * tmax);
+    if (!(span / dt <= cap))
+        return fmt::format("{} {:.3g} over TF - T0 = {:.6g} makes {:.3g} intervals, more than the limit of {:.0e}",
+                           what, dt, span, span / dt, cap);
+    return "";
+}
+
+// §7 and the run limits (manual/limits.md §8): rows, RK4 steps, sample instants.
+void checkRunLimits(Ctx& c) {
+    const ModelSpec& s = c.spec;
+    if (!s.time) return;
+    const TimeSpec& t = *s.time;
+    auto check = [&](const Origin& o, int field, const std::string& label, double dt, double cap, const char* what,
+                     const char* fix) {
+        const std::string why = intervalProblem(t, dt, cap, what);
+        if (!why.empty()) c.error(o, field, fmt::format("{}: {}; {}", label, why, fix));
+    };
+    check(t.src, 2, "TIME field PRINTDT", t.printdt, kMaxPrintRows, "print interval",
+          "give a larger PRINTDT or a shorter run");
+    const bool rk4 = s.integ && s.integ->method == IntegMethod::RK4;
+    if (rk4 && s.integ->step)
+        check(s.integ->src, 1, "INTEG field STEP", *s.integ->step, kMaxFixedSteps, "RK4 step",
+              "give a larger STEP, a shorter run, or an adaptive method (RK8PD)");
+    else if (rk4)   // the default step PRINTDT/10
+        check(t.src, 2, "TIME field PRINTDT", t.printdt / 10, kMaxFixedSteps, "the default RK4 step PRINTDT/10",
+              "give INTEG a STEP or a larger PRINTDT");
+    const char* fix = "give a larger PERIOD or a shorter run";
+    for (const TFSpec& b : s.tfs)
+        if (b.discrete) check(b.src, 3, fmt::format("ZTF {} field PERIOD", b.id), b.period, kMaxSamples, "sample period", fix);
+    for (const SSSpec& b : s.ss)
+        if (b.period > 0) check(b.src, 4, fmt::format("SS {} field PERIOD", b.id), b.period, kMaxSamples, "sample period", fix);
+    for (const UserSpec& u : s.users)
+        if (u.period > 0) check(u.src, 4, fmt::format("USER {} field PERIOD", u.id), u.period, kMaxSamples, "sample period", fix);
+    for (const SNoiseSpec& n : s.snoise)
+        if (n.dt > 0) check(n.src, 3, fmt::format("SNOISE {} field DT", n.sensor), n.dt, kMaxSamples, "noise interval",
+                            "give a larger DT or a shorter run");
+    for (const JetLogicSpec& j : s.jetlogic)
+        if (j.period > 0) check(j.src, 4, fmt::format("JETLOGIC {} field PERIOD", j.actuator), j.period, kMaxSamples,
+                                "logic period", fix);
+}
+
 void checkRunControl(Ctx& c) {
     const ModelSpec& s = c.spec;
     if (!s.time) {
@@ -868,6 +919,7 @@ void checkRealism(const ModelSpec& spec, Diagnostics& diags) {
 }
 
 void validate(const ModelSpec& spec, Diagnostics& diags) {
+    if (!spec.topRead) return;   // an unread deck has one error, not one per missing card
     checkFreqResp(spec, diags);
     checkRealism(spec, diags);
     Ctx c{spec, diags};
@@ -884,6 +936,7 @@ void validate(const ModelSpec& spec, Diagnostics& diags) {
     checkConnects(c);
     checkBlocks(c);
     checkRunControl(c);
+    checkRunLimits(c);
     warnUnusedNodes(c);
 }
 

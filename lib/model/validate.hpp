@@ -8,6 +8,15 @@
 
 namespace tt {
 
+// Run limits (manual/limits.md §8): what a run may ask for, checked by
+// validate() at check time and again by simulate() before it loops.
+inline constexpr double kMaxPrintRows = 1e7;     // rows of the time history
+inline constexpr double kMaxFixedSteps = 1e9;    // RK4 steps over [T0, TF]
+inline constexpr double kMaxSamples = 1e9;       // sample instants of one sampled block or device
+// A step, print interval or sample period must be at least this fraction of
+// max(|T0|, |TF|), so that adding it to t changes t by many ulps (ε ≈ 2.2e-16).
+inline constexpr double kMinRelativeStep = 1e-12;
+
 void validate(const ModelSpec& spec, Diagnostics& diags);
 
 // validate() after buildSpec, whether or not the cards had errors, so that every

@@ -1,4 +1,5 @@
 #include "sim/simulate.hpp"
+#include "model/validate.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -501,11 +502,16 @@ struct GslObjects {
     gsl_odeiv2_evolve* evolve = nullptr;
     GslObjects(const gsl_odeiv2_system* sys, IntegMethod m, double h, double abstol, double reltol) {
         driver = gsl_odeiv2_driver_alloc_y_new(sys, stepType(m), h, abstol, reltol);
+        if (!driver) return;   // GSL refused the step or the tolerances
         step = driver->s;
         control = driver->c;
         evolve = driver->e;
     }
-    ~GslObjects() { gsl_odeiv2_driver_free(driver); }
+    ~GslObjects() {
+        if (driver) gsl_odeiv2_driver_free(driver);
+    }
+    GslObjects(const GslObjects&) = delete;
+    GslObjects& operator=(const GslObjects&) = delete;
 };
 
 // Times where the integrator must stop and restart: function breakpoints.
@@ -517,6 +523,30 @@ std::vector<double> breakTimes(const Model& m, double t0, double tf) {
     std::sort(b.begin(), b.end());
     b.erase(std::unique(b.begin(), b.end()), b.end());
     return b;
+}
+
+// The first step of an adaptive method is only a hint (manual: INTEG STEP):
+// clamped to [1e-9 of the print interval (and 1e-12 of |t|), the print interval],
+// so that an absurd hint neither trips the step-underflow guard nor skips a row.
+double initialStep(const RunSettings& rs) {
+    if (rs.method == IntegMethod::RK4) return rs.step;
+    const double span = std::min(rs.printdt, rs.tf - rs.t0);
+    const double tmax = std::max({1.0, std::abs(rs.t0), std::abs(rs.tf)});
+    const double lower = std::max(1e-9 * span, kMinRelativeStep * tmax);
+    const double hint = std::isfinite(rs.step) && rs.step > 0 ? rs.step : span;
+    return std::min(std::max(hint, lower), span);
+}
+
+// Print rows are at T0 + k·PRINTDT for k = 1..count strictly before TF − tol;
+// counted without a loop over k. Returns -1 when there are more than the limit.
+long printCount(const RunSettings& rs, double tfTol) {
+    const double est = std::floor((rs.tf - tfTol - rs.t0) / rs.printdt);
+    if (!(est <= kMaxPrintRows)) return -1;
+    long n = std::max(0L, static_cast<long>(est));
+    auto before = [&](long k) { return rs.t0 + static_cast<double>(k) * rs.printdt < rs.tf - tfTol; };
+    while (n > 0 && !before(n)) --n;    // rounding of the estimate: a step or two
+    while (before(n + 1)) ++n;
+    return n;
 }
 
 }  // namespace
@@ -537,22 +567,37 @@ History simulate(const ModelSpec& spec, const Model& m, const std::function<void
 
     GslContext ctx{&plant, rs.tf};
     gsl_odeiv2_system sys{gslRhs, gslJac, static_cast<size_t>(n), &ctx};
-    GslObjects g(&sys, rs.method, rs.step, rs.abstol, rs.reltol);
+    const double h0 = initialStep(rs);
     std::vector<double> yerr(n);
 
     const std::vector<double> breaks = breakTimes(m, rs.t0, rs.tf);
     size_t nextBreak = 0;
     // print rows at T0 + k·PRINTDT strictly before TF (a row within rounding of TF is TF), then TF
     const double tfTol = 1e-12 * std::max(1.0, std::abs(rs.tf));
-    long nprint = 0;
-    while (rs.t0 + static_cast<double>(nprint + 1) * rs.printdt < rs.tf - tfTol) ++nprint;
-    double t = rs.t0, h = rs.step;
+    const long nprint = printCount(rs, tfTol);
+    double t = rs.t0, h = h0;
 
     auto fail = [&](const std::string& cause) {
         hist.complete = false;
         hist.failTime = t;
         hist.failCause = cause;
     };
+    // validate() refuses these decks; a caller that skipped it gets a message, not a hang or a crash
+    if (nprint < 0) {
+        fail(fmt::format("TIME: more than {:.0e} print rows (TF - T0 = {:g}, PRINTDT = {:g}): give a larger PRINTDT",
+                         kMaxPrintRows, rs.tf - rs.t0, rs.printdt));
+        return hist;
+    }
+    if (!(h0 > 0) || !std::isfinite(h0)) {
+        fail(fmt::format("INTEG: the step {:g} is not a positive number: give INTEG a STEP", h0));
+        return hist;
+    }
+    GslObjects g(&sys, rs.method, h0, rs.abstol, rs.reltol);
+    if (!g.driver) {
+        fail(fmt::format("the integrator could not be set up (step {:g}, ABSTOL {:g}, RELTOL {:g})", h0, rs.abstol,
+                         rs.reltol));
+        return hist;
+    }
     auto record = [&](double tr) {
         plant.side = FuncGen::Side::Right;
         if (!plant.evaluate(tr, y.data())) return false;
@@ -587,9 +632,18 @@ History simulate(const ModelSpec& spec, const Model& m, const std::function<void
             segEnd = std::min(segEnd, tSample);
             if (!hookDone) segEnd = std::min(segEnd, hook.at);
             ctx.segmentEnd = nextBreak < breaks.size() ? breaks[nextBreak] : rs.tf;
+            if (!(segEnd > t)) {
+                fail(fmt::format("a sample instant ({:.17g}) does not advance past t: the sample period is too small "
+                                 "for the time values", segEnd));
+                return hist;
+            }
             int status = GSL_SUCCESS;
             if (rs.method == IntegMethod::RK4) {
                 const double hs = std::min(rs.step, segEnd - t);
+                if (!(t + hs > t) && segEnd - t > hs) {
+                    fail(fmt::format("the RK4 step {:g} does not advance the time at t = {:.17g}: give a larger STEP", hs, t));
+                    return hist;
+                }
                 status = gsl_odeiv2_step_apply(g.step, t, hs, y.data(), yerr.data(), nullptr, nullptr, &sys);
                 if (status == GSL_SUCCESS) t = (segEnd - t - hs) <= 1e-15 * std::max(1.0, std::abs(t)) ? segEnd : t + hs;
             } else {
@@ -635,7 +689,7 @@ History simulate(const ModelSpec& spec, const Model& m, const std::function<void
                 // restart cleanly after a discontinuity
                 gsl_odeiv2_evolve_reset(g.evolve);
                 gsl_odeiv2_step_reset(g.step);
-                h = std::min(rs.step, h > 0 ? h : rs.step);
+                h = std::min(h0, h > 0 ? h : h0);
             }
             // between print times too, so that a long print interval still shows progress
             if (progress) progress((t - rs.t0) / (rs.tf - rs.t0));

@@ -405,3 +405,17 @@ TEST_CASE("PULSE breakpoints with RK4: no step or stage crosses a breakpoint") {
             checkPulse(fmt::format("INTEG,RK4,{}\n", step), dt, 0.31, 0.07);
         }
 }
+
+TEST_CASE("an adaptive method's first STEP is only a hint: an absurd one still runs to TF") {
+    // These stopped with "step size underflow" at the first step; the hint is now
+    // clamped to [1e-9 PRINTDT, PRINTDT] and the method finds its own step.
+    for (const char* integ : {"INTEG,RK8PD,1e-16\n", "INTEG,MSBDF,1e-300\n", "INTEG,RKF45,1e-300\n",
+                              "INTEG,RK8PD,1e300\n"}) {
+        INFO(integ);
+        const History p = run(loadOk(pendulum(integ)));
+        INFO(p.failCause);
+        REQUIRE(p.complete);
+        REQUIRE(p.times.size() == 101);
+        CHECK(pendulumError(p) < 1e-6);   // the tolerances still hold: the default RELTOL 1e-8
+    }
+}
