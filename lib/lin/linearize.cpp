@@ -150,10 +150,15 @@ LinearModel linearize(const ModelSpec& spec, Plant& plant, double t, const std::
     jacobians(ev, y0, u0, lm.delta / 2, J2, Jr2);
     plant.inputMode = saved;
     plant.setUnsaturated(false);
-    if (!ev.ok || !J.allFinite() || !Jr.allFinite()) {
-        lm.failure = plant.failure.empty() ? "the right-hand side is not finite near the nominal state" : plant.failure;
-        return lm;
-    }
+    if (!ev.ok || !J.allFinite() || !Jr.allFinite())
+        lm.failure = fmt::format("{} (DELTA = {:g}: a smaller DELTA keeps the perturbed states nearer the nominal one)",
+                                 plant.failure.empty() ? "the right-hand side is not finite near the nominal state"
+                                                       : "a perturbed evaluation failed: " + plant.failure,
+                                 lm.delta);
+    // the run goes on from the nominal state: leave the plant as it was there
+    plant.side = FuncGen::Side::Right;
+    plant.evaluate(t, y0.data());
+    if (!lm.failure.empty()) return lm;
     const double scale = std::max({1.0, J.cwiseAbs().maxCoeff(), Jr.size() ? Jr.cwiseAbs().maxCoeff() : 0.0});
     lm.truncationError = std::max((J - J2).cwiseAbs().maxCoeff(), Jr.size() ? (Jr - Jr2).cwiseAbs().maxCoeff() : 0.0) / scale;
 

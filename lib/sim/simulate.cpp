@@ -185,6 +185,7 @@ bool Plant::evaluate(double t, const double* y) {
     const double* q = y;
     const double* u = y + layout_.nq;
     const Model& m = model_;
+    failure.clear();   // each evaluation stands alone: an earlier (perturbed) one's failure is not this one's
     ws_.side = side;
     for (size_t i = 0; i < m.funcs.size(); ++i) funcs_[i] = m.funcs[i].eval(t, side).v;
     for (int pass = 0;; ++pass) {

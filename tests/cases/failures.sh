@@ -321,3 +321,22 @@ say(not bad, 'every number is in shortest round-trip form' + (': ' + ' '.join(ba
 times = [float(r[0]) for r in rows]
 say(all(times[k] == 0.0 + k * 0.01 for k in range(1000)) and times[-1] == 10.0, 'TIME is exactly T0 + k*PRINTDT, last TF')
 PY
+
+# ------------------------------------------------ a failed linearization
+# LINEAR DELTA 1e300 on the pendulum: every perturbed evaluation overflows. The
+# failure is reported (.lin, stderr, exit 1) and the run still goes on to TF
+# (it ended at TLIN with "# incomplete" because the Plant kept the failure).
+{ cat data/pendulum.dat; echo "LINEAR,1.0,1e300"; } > "$T/decks/linfail.dat"
+"$TT" "$T/decks/linfail.dat" -o "$T/linfail" > /dev/null 2> "$T/linfail.err"
+rc=$?
+check "linfail" "a failed linearization exits 1" test $rc -eq 1
+check "linfail" "the run goes on to TF = 10 (last row 10.0)" grep -q '^10\.0,' "$T/linfail.csv"
+check "linfail" "no '# incomplete' line in the .csv" bash -c "! grep -q '^# incomplete' '$T/linfail.csv'"
+check "linfail" "the .lin says it failed and why" grep -q 'LINEARIZATION FAILED: a perturbed evaluation failed: .*DELTA = 1e+300' "$T/linfail.lin"
+check "linfail" "stderr says the linearization failed" grep -q 'treetops: linearization failed:' "$T/linfail.err"
+check "linfail" "stderr does not call the simulation failed" bash -c "! grep -q 'simulation failed' '$T/linfail.err'"
+# A good linearization after a failed evaluation is not spoilt: the same deck at
+# DELTA 1e-6 still writes its .m
+{ cat data/pendulum.dat; echo "LINEAR,1.0,1e-6"; } > "$T/decks/linok.dat"
+"$TT" "$T/decks/linok.dat" -o "$T/linok" > /dev/null 2>&1
+check "linfail" "DELTA 1e-6 linearizes (exit 0, .m written)" test $? -eq 0 -a -s "$T/linok.m"

@@ -56,3 +56,19 @@ TEST_CASE("forces that overflow: non-finite accelerations, naming the speed") {
     CHECK(h.failCause.find("non-finite accelerations at t = 0: generalized force on speed H1.U1 is ") == 0);
     CHECK(h.failCause.find("(the state or the forces became NaN or Inf)") != std::string::npos);
 }
+
+TEST_CASE("Plant::evaluate does not keep an earlier evaluation's failure") {
+    // A failed (perturbed) evaluation followed by one at a good state: the good one
+    // succeeds. The failure string used to stay set, so every later evaluation failed.
+    const Loaded L = loadOk("BODY,1,RIGID,1.0,0,-1.0,0\n+,0,0,0\nHINGE,1,0,0\nHROT,1,0,0,1\nGRAVITY,0,-9.81,0\nTIME,0,1,0.1\n");
+    Plant plant(L.spec, L.model);
+    std::vector<double> y(static_cast<size_t>(plant.layout().n)), dydt(y.size());
+    plant.initial(0.0, y.data());
+    std::vector<double> bad = y;
+    bad[1] = 1e308 * 10;   // the speed: infinite
+    CHECK_FALSE(plant.rhs(0.0, bad.data(), dydt.data()));
+    CHECK_FALSE(plant.failure.empty());
+    CHECK(plant.evaluate(0.0, y.data()));
+    CHECK(plant.failure.empty());
+    CHECK(plant.rhs(0.0, y.data(), dydt.data()));
+}
