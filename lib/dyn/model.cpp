@@ -18,6 +18,9 @@ int Body::nodeIndex(int nodeId) const {
 }
 
 int Model::bodyIndex(int id) const {
+    // buildModel sorts the bodies by ID: a binary search, then a scan for a model built otherwise
+    auto it = std::lower_bound(bodies.begin(), bodies.end(), id, [](const Body& b, int v) { return b.id < v; });
+    if (it != bodies.end() && it->id == id) return static_cast<int>(it - bodies.begin());
     for (size_t i = 0; i < bodies.size(); ++i)
         if (bodies[i].id == id) return static_cast<int>(i);
     return -1;
@@ -46,10 +49,36 @@ Matrix3d hframe(const Vec3& phi) {
     return r;
 }
 
-void addNodes(const ModelSpec& spec, int bodyId, std::vector<Node>& nodes) {
+// The cards of each body or hinge, gathered once: building n bodies is then
+// O(n log n) instead of a scan of every card list per body.
+struct PerBody {
+    std::map<int, std::vector<const NodeSpec*>> nodes;
+    std::map<int, std::vector<const AxisSpec*>> hrot, htran;
+    std::map<int, std::vector<const HSpringSpec*>> hspring;
+    std::map<int, std::vector<const HInitSpec*>> hinit;
+    std::map<int, std::vector<const HPrescSpec*>> hpresc;
+    std::map<int, std::vector<const HingeSpec*>> hinges;
+    explicit PerBody(const ModelSpec& s) {
+        for (const NodeSpec& n : s.nodes) nodes[n.body].push_back(&n);
+        for (const AxisSpec& a : s.hrot) hrot[a.hinge].push_back(&a);
+        for (const AxisSpec& a : s.htran) htran[a.hinge].push_back(&a);
+        for (const HSpringSpec& x : s.hspring) hspring[x.hinge].push_back(&x);
+        for (const HInitSpec& x : s.hinit) hinit[x.hinge].push_back(&x);
+        for (const HPrescSpec& x : s.hpresc) hpresc[x.hinge].push_back(&x);
+        for (const HingeSpec& h : s.hinges) hinges[h.id].push_back(&h);
+    }
+    template <class T>
+    static const std::vector<const T*>& of(const std::map<int, std::vector<const T*>>& map, int id) {
+        static const std::vector<const T*> none;
+        auto it = map.find(id);
+        return it == map.end() ? none : it->second;
+    }
+};
+
+void addNodes(const PerBody& per, int bodyId, std::vector<Node>& nodes) {
     nodes.push_back(Node{});  // node 0: the origin
-    for (const NodeSpec& n : spec.nodes) {
-        if (n.body != bodyId) continue;
+    for (const NodeSpec* np : PerBody::of(per.nodes, bodyId)) {
+        const NodeSpec& n = *np;
         Node node;
         node.id = n.node;
         node.r = vec(n.pos);
@@ -146,9 +175,8 @@ void buildGeometricStiffness(const ModelSpec& spec, Body& b) {
         if (s.body == b.id && !s.on) b.geomStiff = false;
 }
 
-void buildHinge(const ModelSpec& spec, Body& b) {
-    for (const HingeSpec& h : spec.hinges)
-        if (h.id == b.id) b.hingeType = h.type;
+void buildHinge(const ModelSpec& spec, const PerBody& per, Body& b) {
+    for (const HingeSpec* h : PerBody::of(per.hinges, b.id)) b.hingeType = h->type;
     for (const HFrameSpec& f : spec.hframe)
         if (f.hinge == b.id) b.C_nP = hframe(f.phi);
     for (const HPointSpec& p : spec.hpoint)
@@ -162,37 +190,32 @@ void buildHinge(const ModelSpec& spec, Body& b) {
         b.rot.resize(3);
         for (int i = 0; i < 3; ++i) b.rot[i].axis = Vector3d::Unit(i);
     } else {
-        for (const AxisSpec& a : spec.hrot)
-            if (a.hinge == b.id) b.rot.push_back(HingeDof{true, vec(a.axis).normalized()});
+        for (const AxisSpec* a : PerBody::of(per.hrot, b.id)) b.rot.push_back(HingeDof{true, vec(a->axis).normalized()});
     }
-    for (const AxisSpec& a : spec.htran)
-        if (a.hinge == b.id) b.tran.push_back(HingeDof{false, vec(a.axis).normalized()});
+    for (const AxisSpec* a : PerBody::of(per.htran, b.id)) b.tran.push_back(HingeDof{false, vec(a->axis).normalized()});
     auto dof = [&](int i) -> HingeDof* {
         const int nr = static_cast<int>(b.rot.size());
         if (i >= 1 && i <= nr) return &b.rot[i - 1];
         if (i > nr && i <= nr + static_cast<int>(b.tran.size())) return &b.tran[i - nr - 1];
         return nullptr;
     };
-    for (const HSpringSpec& s : spec.hspring)
-        if (s.hinge == b.id)
-            if (HingeDof* d = dof(s.dof)) {
-                d->spring = true;
-                d->k = s.k;
-                d->c = s.c;
-                d->q0 = s.q0;
-            }
-    for (const HInitSpec& s : spec.hinit)
-        if (s.hinge == b.id)
-            if (HingeDof* d = dof(s.dof)) {
-                d->qInit = s.q0.value_or(0.0);
-                d->uInit = s.u0.value_or(0.0);
-            }
-    for (const HPrescSpec& s : spec.hpresc)
-        if (s.hinge == b.id)
-            if (HingeDof* d = dof(s.dof)) {
-                d->presc = s.func;  // FUNC ID for now; mapped to an index below
-                d->prescMode = s.mode;
-            }
+    for (const HSpringSpec* sp : PerBody::of(per.hspring, b.id))
+        if (HingeDof* d = dof(sp->dof)) {
+            d->spring = true;
+            d->k = sp->k;
+            d->c = sp->c;
+            d->q0 = sp->q0;
+        }
+    for (const HInitSpec* sp : PerBody::of(per.hinit, b.id))
+        if (HingeDof* d = dof(sp->dof)) {
+            d->qInit = sp->q0.value_or(0.0);
+            d->uInit = sp->u0.value_or(0.0);
+        }
+    for (const HPrescSpec* sp : PerBody::of(per.hpresc, b.id))
+        if (HingeDof* d = dof(sp->dof)) {
+            d->presc = sp->func;  // FUNC ID for now; mapped to an index below
+            d->prescMode = sp->mode;
+        }
 }
 
 // Coordinates and speeds in the spec's DOF order (§3): ascending body ID;
@@ -267,7 +290,8 @@ NodeRef findNode(const Model& m, int bodyId, int nodeId) { return nodeRef(m, bod
 Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
     Model m;
     m.title = spec.title;
-    addNodes(spec, 0, m.groundNodes);
+    const PerBody per(spec);
+    addNodes(per, 0, m.groundNodes);
     std::vector<const BodySpec*> bodies;
     for (const BodySpec& b : spec.bodies) bodies.push_back(&b);
     std::sort(bodies.begin(), bodies.end(), [](auto* x, auto* y) { return x->id < y->id; });
@@ -278,7 +302,7 @@ Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
         b.mass = bs->mass;
         b.cm = vec(bs->cm);
         b.Icm = tensor(bs->inertia);
-        addNodes(spec, b.id, b.nodes);
+        addNodes(per, b.id, b.nodes);
         m.bodies.push_back(std::move(b));
     }
     // Functions, ascending ID.
@@ -299,7 +323,7 @@ Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
                 n.psi.resize(3, 0);
             }
         }
-        buildHinge(spec, b);
+        buildHinge(spec, per, b);
         for (std::vector<HingeDof>* dofs : {&b.rot, &b.tran})
             for (HingeDof& d : *dofs)
                 if (d.presc >= 0) {
@@ -309,8 +333,8 @@ Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
     }
     // Topology c(k): parent body index and the parent node.
     for (Body& b : m.bodies) {
-        for (const HingeSpec& h : spec.hinges) {
-            if (h.id != b.id) continue;
+        for (const HingeSpec* hp : PerBody::of(per.hinges, b.id)) {
+            const HingeSpec& h = *hp;
             NodeRef r = nodeRef(m, h.parent, h.pnode);
             b.parent = r.body;
             b.pnode = std::max(0, r.node);

@@ -2,6 +2,8 @@
 #include "model/names.hpp"
 #include <algorithm>
 #include <cctype>
+#include <map>
+#include <set>
 #include <fmt/format.h>
 
 namespace tt {
@@ -170,31 +172,98 @@ std::optional<OutputName> parseOutputName(std::string_view text) {
 
 // parseSignalName lives in the deck layer (deck/fields.cpp).
 
+struct SpecIndexScope::Index {
+    const ModelSpec* spec = nullptr;
+    std::map<int, const BodySpec*> bodies;
+    std::map<int, const HingeSpec*> hinges;
+    std::map<int, const FuncSpec*> funcs;
+    std::map<int, const SensorSpec*> sensors;
+    std::map<int, const ActuatorSpec*> actuators;
+    std::map<int, const UserSpec*> users;
+    std::map<std::pair<int, int>, const HPrescSpec*> presc;
+    std::set<std::pair<int, int>> nodes;
+    std::map<int, int> nrot, ntran, nmodes;
+};
+
+namespace {
+
+thread_local SpecIndexScope::Index* activeIndex = nullptr;
+
+const SpecIndexScope::Index* indexOf(const ModelSpec& spec) {
+    return activeIndex && activeIndex->spec == &spec ? activeIndex : nullptr;
+}
+
+// The first card with each key, as the scans below find it.
+template <class Map, class T, class KeyFn>
+void addFirst(Map& map, const std::vector<T>& cards, KeyFn key) {
+    for (const T& c : cards) map.emplace(key(c), &c);
+}
+
+template <class Map, class Key>
+auto lookup(const Map& map, const Key& key) -> typename Map::mapped_type {
+    auto it = map.find(key);
+    return it == map.end() ? nullptr : it->second;
+}
+
+int countOf(const std::map<int, int>& counts, int key) {
+    auto it = counts.find(key);
+    return it == counts.end() ? 0 : it->second;
+}
+
+}  // namespace
+
+SpecIndexScope::SpecIndexScope(const ModelSpec& spec) : previous_(activeIndex), index_(std::make_unique<Index>()) {
+    Index& x = *index_;
+    x.spec = &spec;
+    auto byId = [](const auto& c) { return c.id; };
+    addFirst(x.bodies, spec.bodies, byId);
+    addFirst(x.hinges, spec.hinges, byId);
+    addFirst(x.funcs, spec.funcs, byId);
+    addFirst(x.sensors, spec.sensors, byId);
+    addFirst(x.actuators, spec.actuators, byId);
+    addFirst(x.users, spec.users, byId);
+    addFirst(x.presc, spec.hpresc, [](const HPrescSpec& p) { return std::pair(p.hinge, p.dof); });
+    for (const NodeSpec& n : spec.nodes) x.nodes.insert({n.body, n.node});
+    for (const AxisSpec& a : spec.hrot) ++x.nrot[a.hinge];
+    for (const AxisSpec& a : spec.htran) ++x.ntran[a.hinge];
+    for (const ModeSpec& m : spec.modes) ++x.nmodes[m.body];
+    activeIndex = index_.get();
+}
+
+SpecIndexScope::~SpecIndexScope() { activeIndex = previous_; }
+
 const BodySpec* findBody(const ModelSpec& spec, int id) {
+    if (const auto* x = indexOf(spec)) return lookup(x->bodies, id);
     for (const BodySpec& b : spec.bodies) if (b.id == id) return &b;
     return nullptr;
 }
 const HingeSpec* findHinge(const ModelSpec& spec, int id) {
+    if (const auto* x = indexOf(spec)) return lookup(x->hinges, id);
     for (const HingeSpec& h : spec.hinges) if (h.id == id) return &h;
     return nullptr;
 }
 const FuncSpec* findFunc(const ModelSpec& spec, int id) {
+    if (const auto* x = indexOf(spec)) return lookup(x->funcs, id);
     for (const FuncSpec& f : spec.funcs) if (f.id == id) return &f;
     return nullptr;
 }
 const SensorSpec* findSensor(const ModelSpec& spec, int id) {
+    if (const auto* x = indexOf(spec)) return lookup(x->sensors, id);
     for (const SensorSpec& s : spec.sensors) if (s.id == id) return &s;
     return nullptr;
 }
 const ActuatorSpec* findActuator(const ModelSpec& spec, int id) {
+    if (const auto* x = indexOf(spec)) return lookup(x->actuators, id);
     for (const ActuatorSpec& a : spec.actuators) if (a.id == id) return &a;
     return nullptr;
 }
 const UserSpec* findUser(const ModelSpec& spec, int id) {
+    if (const auto* x = indexOf(spec)) return lookup(x->users, id);
     for (const UserSpec& u : spec.users) if (u.id == id) return &u;
     return nullptr;
 }
 const HPrescSpec* findPresc(const ModelSpec& spec, int hinge, int dof) {
+    if (const auto* x = indexOf(spec)) return lookup(x->presc, std::pair(hinge, dof));
     for (const HPrescSpec& p : spec.hpresc) if (p.hinge == hinge && p.dof == dof) return &p;
     return nullptr;
 }
@@ -206,22 +275,26 @@ bool bodyExists(const ModelSpec& spec, int body) {
 bool nodeExists(const ModelSpec& spec, int body, int node) {
     if (!bodyExists(spec, body)) return false;
     if (node == 0) return true;
+    if (const auto* x = indexOf(spec)) return x->nodes.count({body, node}) > 0;
     return std::any_of(spec.nodes.begin(), spec.nodes.end(),
                        [&](const NodeSpec& n) { return n.body == body && n.node == node; });
 }
 
 int hingeNRot(const ModelSpec& spec, const HingeSpec& h) {
     if (h.type == HingeType::Sphere) return 3;
+    if (const auto* x = indexOf(spec)) return countOf(x->nrot, h.id);
     return static_cast<int>(std::count_if(spec.hrot.begin(), spec.hrot.end(),
                                           [&](const AxisSpec& a) { return a.hinge == h.id; }));
 }
 
 int hingeNTran(const ModelSpec& spec, int hinge) {
+    if (const auto* x = indexOf(spec)) return countOf(x->ntran, hinge);
     return static_cast<int>(std::count_if(spec.htran.begin(), spec.htran.end(),
                                           [&](const AxisSpec& a) { return a.hinge == hinge; }));
 }
 
 int modeCount(const ModelSpec& spec, int body) {
+    if (const auto* x = indexOf(spec)) return countOf(x->nmodes, body);
     return static_cast<int>(std::count_if(spec.modes.begin(), spec.modes.end(),
                                           [&](const ModeSpec& m) { return m.body == body; }));
 }

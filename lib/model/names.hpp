@@ -3,6 +3,7 @@
 // ModelSpec, plus the small model queries both need (hinge DOF counts, nodes,
 // controller block ports). Shared by the validator and the simulation.
 #pragma once
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -59,6 +60,22 @@ bool nodeExists(const ModelSpec& spec, int body, int node);
 int hingeNRot(const ModelSpec& spec, const HingeSpec& h);
 int hingeNTran(const ModelSpec& spec, int hinge);
 int modeCount(const ModelSpec& spec, int body);   // MODE cards of the body
+
+// While a SpecIndexScope lives, the queries above on its spec (which must not
+// change meanwhile) use maps built once, O(log n) instead of a scan of the
+// cards: validate() holds one, so that checking n bodies is O(n log n).
+class SpecIndexScope {
+public:
+    explicit SpecIndexScope(const ModelSpec& spec);
+    ~SpecIndexScope();
+    SpecIndexScope(const SpecIndexScope&) = delete;
+    SpecIndexScope& operator=(const SpecIndexScope&) = delete;
+    struct Index;
+
+private:
+    Index* previous_;
+    std::unique_ptr<Index> index_;
+};
 
 // A controller block of the shared ID space (TF, ZTF, SS, SUM, LIMIT).
 struct BlockPorts {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <map>
 #include <set>
 #include <fmt/format.h>
 #include "model/names.hpp"
@@ -37,15 +38,39 @@ void writeWrapped(std::ostream& os, const std::string& head, const std::vector<s
     os << clip(line) << '\n';
 }
 
-double bodyMass(const ModelSpec& s, const BodySpec& b) {
-    if (b.type == BodyType::Rigid) return b.mass;
-    double m = 0;
-    for (const NodeSpec& n : s.nodes) if (n.body == b.id) m += n.mass;
-    return m;
-}
+// The cards of each body and hinge, gathered once: the summary of n bodies is
+// O(n log n), not a scan of every card per body.
+struct Gathered {
+    std::map<int, double> nodeMass;
+    std::map<int, int> nodeCount;
+    std::map<int, std::vector<const AxisSpec*>> rot, tran;
+    std::map<int, std::set<int>> modes, wheels;
+    std::map<int, std::vector<const HingeSpec*>> kids;   // by parent, ascending ID
+    explicit Gathered(const ModelSpec& s) {
+        for (const NodeSpec& n : s.nodes) {
+            nodeMass[n.body] += n.mass;
+            ++nodeCount[n.body];
+        }
+        for (const AxisSpec& a : s.hrot) rot[a.hinge].push_back(&a);
+        for (const AxisSpec& a : s.htran) tran[a.hinge].push_back(&a);
+        for (const ModeSpec& m : s.modes) modes[m.body].insert(m.mode);
+        for (const ActuatorSpec& a : s.actuators)
+            if (a.type == ActuatorType::Wheel) wheels[a.body].insert(a.id);
+        for (const HingeSpec& h : s.hinges)
+            if (findBody(s, h.id)) kids[h.parent].push_back(&h);
+        for (auto& [parent, list] : kids)
+            std::stable_sort(list.begin(), list.end(), [](const HingeSpec* a, const HingeSpec* b) { return a->id < b->id; });
+    }
+    template <class Map>
+    static const typename Map::mapped_type& of(const Map& map, int key) {
+        static const typename Map::mapped_type none{};
+        auto it = map.find(key);
+        return it == map.end() ? none : it->second;
+    }
+};
 
-int nodeCount(const ModelSpec& s, int body) {
-    return static_cast<int>(std::count_if(s.nodes.begin(), s.nodes.end(), [&](const NodeSpec& n) { return n.body == body; }));
+double bodyMass(const Gathered& g, const BodySpec& b) {
+    return b.type == BodyType::Rigid ? b.mass : Gathered::of(g.nodeMass, b.id);
 }
 
 std::vector<int> sortedBodyIds(const ModelSpec& s) {
@@ -59,18 +84,18 @@ std::string axisText(char kind, const Vec3& a) {
 }
 
 // The hinge's DOFs as `R(0,0,1) T(1,0,0)`, a `*` after prescribed ones.
-std::vector<std::string> hingeDofTexts(const ModelSpec& s, const HingeSpec& h) {
+std::vector<std::string> hingeDofTexts(const ModelSpec& s, const Gathered& g, const HingeSpec& h) {
     std::vector<std::string> out;
     int dof = 0;
     if (h.type == HingeType::Sphere) {
         out.push_back("R(sphere)");
         dof = 3;
     } else {
-        for (const AxisSpec& a : s.hrot)
-            if (a.hinge == h.id) out.push_back(axisText('R', a.axis) + (findPresc(s, h.id, ++dof) ? "*" : ""));
+        for (const AxisSpec* a : Gathered::of(g.rot, h.id))
+            out.push_back(axisText('R', a->axis) + (findPresc(s, h.id, ++dof) ? "*" : ""));
     }
-    for (const AxisSpec& a : s.htran)
-        if (a.hinge == h.id) out.push_back(axisText('T', a.axis) + (findPresc(s, h.id, ++dof) ? "*" : ""));
+    for (const AxisSpec* a : Gathered::of(g.tran, h.id))
+        out.push_back(axisText('T', a->axis) + (findPresc(s, h.id, ++dof) ? "*" : ""));
     if (out.empty()) out.push_back("(welded)");
     return out;
 }
@@ -79,7 +104,7 @@ struct DofEntry { std::string name, what; };
 
 // DOF map, deck.md §3: ascending body ID; rotations, translations (prescribed
 // left out), modes by MODE number, wheel spins by actuator ID.
-std::vector<DofEntry> dofMap(const ModelSpec& s) {
+std::vector<DofEntry> dofMap(const ModelSpec& s, const Gathered& g) {
     std::vector<DofEntry> map;
     for (int id : sortedBodyIds(s)) {
         if (const HingeSpec* h = findHinge(s, id)) {
@@ -91,28 +116,24 @@ std::vector<DofEntry> dofMap(const ModelSpec& s) {
                                fmt::format("body {} {} {}", id, rot ? "rotation" : "translation", rot ? i : i - nr)});
             }
         }
-        std::set<int> modes;
-        for (const ModeSpec& m : s.modes) if (m.body == id) modes.insert(m.mode);
-        for (int m : modes) map.push_back({fmt::format("ED{}.{}", id, m), fmt::format("body {} mode {}", id, m)});
-        std::set<int> wheels;
-        for (const ActuatorSpec& a : s.actuators)
-            if (a.type == ActuatorType::Wheel && a.body == id) wheels.insert(a.id);
-        for (int w : wheels) map.push_back({fmt::format("A{}.W", w), fmt::format("body {} wheel spin", id)});
+        for (int m : Gathered::of(g.modes, id))
+            map.push_back({fmt::format("ED{}.{}", id, m), fmt::format("body {} mode {}", id, m)});
+        for (int w : Gathered::of(g.wheels, id)) map.push_back({fmt::format("A{}.W", w), fmt::format("body {} wheel spin", id)});
     }
     return map;
 }
 
-void printBodies(const ModelSpec& s, std::ostream& os) {
+void printBodies(const ModelSpec& s, const Gathered& g, std::ostream& os) {
     os << fmt::format("Bodies: {}\n", s.bodies.size());
     os << fmt::format("  {:>5}  {:<5}  {:>14}  {:>5}  {:>5}\n", "ID", "TYPE", "MASS", "NODES", "MODES");
     for (int id : sortedBodyIds(s)) {
         const BodySpec& b = *findBody(s, id);
         os << fmt::format("  {:>5}  {:<5}  {:>14.8g}  {:>5}  {:>5}\n", b.id, b.type == BodyType::Rigid ? "RIGID" : "FLEX",
-                          bodyMass(s, b), nodeCount(s, b.id), modeCount(s, b.id));
+                          bodyMass(g, b), Gathered::of(g.nodeCount, b.id), modeCount(s, b.id));
     }
 }
 
-void printHinges(const ModelSpec& s, std::ostream& os) {
+void printHinges(const ModelSpec& s, const Gathered& g, std::ostream& os) {
     os << fmt::format("Hinges: {}  (* = prescribed)\n", s.hinges.size());
     os << fmt::format("  {:>5} {:>6} {:>5}  {:<6}  {}\n", "ID", "PARENT", "PNODE", "TYPE", "DOFS");
     std::vector<const HingeSpec*> hs;
@@ -121,34 +142,43 @@ void printHinges(const ModelSpec& s, std::ostream& os) {
     for (const HingeSpec* h : hs) {
         std::string head = fmt::format("  {:>5} {:>6} {:>5}  {:<6} ", h->id, h->parent, h->pnode,
                                        h->type == HingeType::Gimbal ? "GIMBAL" : "SPHERE");
-        writeWrapped(os, head, hingeDofTexts(s, *h), head.size());
+        writeWrapped(os, head, hingeDofTexts(s, g, *h), head.size());
     }
 }
 
-void printDofs(const ModelSpec& s, std::ostream& os) {
-    std::vector<DofEntry> map = dofMap(s);
+void printDofs(const ModelSpec& s, const Gathered& g, std::ostream& os) {
+    std::vector<DofEntry> map = dofMap(s, g);
     os << fmt::format("Degrees of freedom: NS = {}\n", map.size());
     for (size_t i = 0; i < map.size(); ++i)
         os << clip(fmt::format("  {:>4}  {:<12}  {}", i + 1, map[i].name, map[i].what)) << '\n';
 }
 
-void printSubtree(const ModelSpec& s, std::ostream& os, int parent, const std::string& prefix, std::set<int>& seen) {
-    std::vector<const HingeSpec*> kids;
-    for (const HingeSpec& h : s.hinges)
-        if (h.parent == parent && findBody(s, h.id) && !seen.count(h.id)) kids.push_back(&h);
-    std::sort(kids.begin(), kids.end(), [](const HingeSpec* a, const HingeSpec* b) { return a->id < b->id; });
-    for (size_t i = 0; i < kids.size(); ++i) {
-        const HingeSpec& h = *kids[i];
-        seen.insert(h.id);
-        bool last = i + 1 == kids.size();
+// The tree drawn depth first, without recursion (a chain may be 100 000 deep);
+// indentation stops growing past the 80 columns a line shows.
+void printTree(const ModelSpec& s, const Gathered& g, std::ostream& os) {
+    struct Item { const HingeSpec* h; std::string prefix; bool last; };
+    std::set<int> seen;
+    std::vector<Item> stack;
+    auto pushKids = [&](int parent, const std::string& prefix) {
+        const std::vector<const HingeSpec*>& kids = Gathered::of(g.kids, parent);
+        for (size_t i = kids.size(); i-- > 0;)   // reversed: the first child is drawn first
+            if (!seen.count(kids[i]->id)) stack.push_back({kids[i], prefix, i + 1 == kids.size()});
+    };
+    pushKids(0, "  ");
+    while (!stack.empty()) {
+        const Item it = stack.back();
+        stack.pop_back();
+        const HingeSpec& h = *it.h;
+        if (!seen.insert(h.id).second) continue;
         const BodySpec& b = *findBody(s, h.id);
-        int nr = hingeNRot(s, h), nt = hingeNTran(s, h.id);
-        os << clip(fmt::format("{}{}body {} {} at node {} ({} {}R {}T{})", prefix, last ? "`-- " : "|-- ", h.id,
+        const int nr = hingeNRot(s, h), nt = hingeNTran(s, h.id), nm = modeCount(s, h.id);
+        os << clip(fmt::format("{}{}body {} {} at node {} ({} {}R {}T{})", it.prefix, it.last ? "`-- " : "|-- ", h.id,
                                b.type == BodyType::Rigid ? "RIGID" : "FLEX", h.pnode,
                                h.type == HingeType::Gimbal ? "GIMBAL" : "SPHERE", nr, nt,
-                               modeCount(s, h.id) ? fmt::format(" {}M", modeCount(s, h.id)) : ""))
+                               nm ? fmt::format(" {}M", nm) : ""))
            << '\n';
-        printSubtree(s, os, h.id, prefix + (last ? "    " : "|   "), seen);
+        const std::string deeper = it.prefix.size() < kWidth ? it.prefix + (it.last ? "    " : "|   ") : it.prefix;
+        pushKids(h.id, deeper);
     }
 }
 
@@ -164,13 +194,14 @@ void printController(const ModelSpec& s, std::ostream& os) {
 }  // namespace
 
 void printSummary(const ModelSpec& spec, std::ostream& os) {
+    const SpecIndexScope index(spec);
+    const Gathered g(spec);
     os << clip("Title: " + (spec.title.empty() ? std::string("(none)") : spec.title)) << '\n';
-    printBodies(spec, os);
-    printHinges(spec, os);
-    printDofs(spec, os);
+    printBodies(spec, g, os);
+    printHinges(spec, g, os);
+    printDofs(spec, g, os);
     os << "Tree:\n  N (inertial frame, body 0)\n";
-    std::set<int> seen;
-    printSubtree(spec, os, 0, "  ", seen);
+    printTree(spec, g, os);
     printController(spec, os);
     if (spec.time)
         os << fmt::format("Time: T0 {}  TF {}  PRINTDT {}\n", spec.time->t0, spec.time->tf, spec.time->printdt);

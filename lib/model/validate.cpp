@@ -133,6 +133,51 @@ void checkAllDuplicates(Ctx& c) {
 
 // ---------------------------------------------------------------- tree (§3)
 
+// Follows parents to the inertial frame; a repeat means a loop. Each body's
+// verdict is remembered, so that a chain of n bodies costs O(n log n), not O(n²).
+void checkLoops(Ctx& c) {
+    const ModelSpec& s = c.spec;
+    enum class Reach { Unknown, Root, Loop };
+    std::map<int, Reach> reach;
+    for (const HingeSpec& h : s.hinges) {
+        if (!findBody(s, h.id) || findHinge(s, h.id) != &h) continue;
+        std::vector<int> path{h.id};
+        std::map<int, size_t> onPath{{h.id, 0}};
+        Reach verdict = Reach::Root;
+        int cur = h.parent;
+        while (cur != 0) {
+            const HingeSpec* p = findHinge(s, cur);
+            if (!p || !findBody(s, cur)) break;   // reported above
+            const Reach known = reach.count(cur) ? reach[cur] : Reach::Unknown;
+            if (known == Reach::Root) break;
+            if (known == Reach::Loop) {
+                c.error(h.src, 1, fmt::format("HINGE {} field PARENT: body {} cannot reach the inertial frame (its "
+                                              "parents lead to body {}, which is on or leads to a loop)", h.id, h.id, cur));
+                verdict = Reach::Loop;
+                break;
+            }
+            if (onPath.count(cur)) {
+                path.push_back(cur);
+                std::string chain;
+                for (size_t i = 0; i < path.size(); ++i) chain += (i ? " -> " : "") + std::to_string(path[i]);
+                c.error(h.src, 1, fmt::format("HINGE {} field PARENT: body {} cannot reach the inertial frame (loop {})",
+                                              h.id, h.id, chain));
+                verdict = Reach::Loop;
+                break;
+            }
+            onPath.emplace(cur, path.size());
+            path.push_back(cur);
+            cur = p->parent;
+        }
+        // a body reached from the inertial frame: so is every body on its path; a loop:
+        // only this body is marked, the others report their own chain at their card
+        if (verdict == Reach::Root)
+            for (int b : path) reach[b] = Reach::Root;
+        else
+            reach[h.id] = Reach::Loop;
+    }
+}
+
 void checkTree(Ctx& c) {
     const ModelSpec& s = c.spec;
     if (s.bodies.empty()) c.diags.error(s.topFile, "BODY: the deck defines no body");
@@ -150,26 +195,7 @@ void checkTree(Ctx& c) {
         else if (!nodeExists(s, h.parent, h.pnode))
             c.error(h.src, 2, fmt::format("HINGE {} field PNODE: body {} has no node {}", h.id, h.parent, h.pnode));
     }
-    // Follow parents to the inertial frame; a repeat means a loop.
-    for (const HingeSpec& h : s.hinges) {
-        if (!findBody(s, h.id) || findHinge(s, h.id) != &h) continue;
-        std::vector<int> path{h.id};
-        int cur = h.parent;
-        while (cur != 0) {
-            const HingeSpec* p = findHinge(s, cur);
-            if (!p || !findBody(s, cur)) break;   // reported above
-            if (std::find(path.begin(), path.end(), cur) != path.end()) {
-                path.push_back(cur);
-                std::string chain;
-                for (size_t i = 0; i < path.size(); ++i) chain += (i ? " -> " : "") + std::to_string(path[i]);
-                c.error(h.src, 1, fmt::format("HINGE {} field PARENT: body {} cannot reach the inertial frame (loop {})",
-                                              h.id, h.id, chain));
-                break;
-            }
-            path.push_back(cur);
-            cur = p->parent;
-        }
-    }
+    checkLoops(c);
 }
 
 // Axis cards of one kind (HROT or HTRAN).
@@ -337,6 +363,10 @@ void checkHingeCards(Ctx& c) {
         if (!h) continue;
         if (isSphereRot(*h, i.dof) && i.q0)
             c.error(i.src, 2, fmt::format("HINIT {} {} field Q0: DOF {} is a SPHERE rotation; give its orientation on an HQUAT card", i.hinge, i.dof, i.dof));
+        else if (i.q0 && i.dof <= hingeNRot(s, *h) && std::abs(*i.q0) > 2 * M_PI)
+            // angles are in radians: 90 here is more likely meant as degrees than as 14 turns
+            c.warning(i.src, 2, fmt::format("HINIT {} {} field Q0: initial angle {} rad is more than a full turn (2 pi = "
+                                            "6.283 rad); angles are in radians (degrees x pi/180)", i.hinge, i.dof, *i.q0));
         const HPrescSpec* p = findPresc(s, i.hinge, i.dof);
         if (p && p->mode == PrescMode::Pos)
             c.error(i.src, 1, fmt::format("HINIT {} {} field DOF: DOF {} is prescribed POS (HPRESC at {}); its initial state comes from the function",
@@ -370,13 +400,16 @@ void checkHingeCards(Ctx& c) {
 }
 
 // Initial angle of GIMBAL rotation `dof`: HINIT Q0, or a POS function at T0.
-double initialAngle(const ModelSpec& s, int hinge, int dof) {
+using HInitIndex = std::map<std::pair<int, int>, std::vector<const HInitSpec*>>;
+double initialAngle(const ModelSpec& s, const HInitIndex& initsOf, int hinge, int dof) {
     if (const HPrescSpec* p = findPresc(s, hinge, dof)) {
         const FuncSpec* f = findFunc(s, p->func);
         if (p->mode == PrescMode::Pos && f) return funcValue(*f, s.time ? s.time->t0 : 0);
     }
-    for (const HInitSpec& i : s.hinit)
-        if (i.hinge == hinge && i.dof == dof && i.q0) return *i.q0;
+    const auto it = initsOf.find({hinge, dof});
+    if (it == initsOf.end()) return 0;
+    for (const HInitSpec* i : it->second)
+        if (i->q0) return *i->q0;
     return 0;
 }
 
@@ -387,10 +420,13 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& a, double theta) {
 // §3: smallest singular value of [ℓ1 … ℓNR] in P at the initial angles.
 void checkGimbalAxes(Ctx& c) {
     const ModelSpec& s = c.spec;
+    std::map<int, std::vector<const AxisSpec*>> rotOf;
+    for (const AxisSpec& a : s.hrot) rotOf[a.hinge].push_back(&a);
+    HInitIndex initsOf;
+    for (const HInitSpec& i : s.hinit) initsOf[{i.hinge, i.dof}].push_back(&i);
     for (const HingeSpec& h : s.hinges) {
         if (h.type != HingeType::Gimbal) continue;
-        std::vector<const AxisSpec*> rot;
-        for (const AxisSpec& a : s.hrot) if (a.hinge == h.id) rot.push_back(&a);
+        const std::vector<const AxisSpec*>& rot = rotOf[h.id];
         if (rot.size() < 2 || rot.size() > 3) continue;
         if (std::any_of(rot.begin(), rot.end(), [](const AxisSpec* a) { return isZero(a->axis); })) continue;
         Eigen::MatrixXd L(3, rot.size());
@@ -398,7 +434,7 @@ void checkGimbalAxes(Ctx& c) {
         for (size_t i = 0; i < rot.size(); ++i) {
             Eigen::Vector3d l = vec(rot[i]->axis).normalized();
             L.col(static_cast<Eigen::Index>(i)) = C * l;
-            C = C * rotation(l, initialAngle(s, h.id, static_cast<int>(i) + 1));
+            C = C * rotation(l, initialAngle(s, initsOf, h.id, static_cast<int>(i) + 1));
         }
         Eigen::JacobiSVD<Eigen::MatrixXd> svd(L);
         double smin = svd.singularValues().minCoeff();
@@ -431,6 +467,8 @@ bool inertiaZero(const Inertia6& I) {
 
 void checkBodies(Ctx& c) {
     const ModelSpec& s = c.spec;
+    std::map<int, double> nodeMass;
+    for (const NodeSpec& n : s.nodes) nodeMass[n.body] += n.mass;
     for (const BodySpec& b : s.bodies) {
         if (b.type == BodyType::Rigid) {
             // a massless body is legal (an intermediate frame, a gimbal ring): if
@@ -441,9 +479,7 @@ void checkBodies(Ctx& c) {
             if (!why.empty()) c.error(b.src, 6, fmt::format("BODY {} field IXX: {}", b.id, why));
             continue;
         }
-        double total = 0;
-        for (const NodeSpec& n : s.nodes) if (n.body == b.id) total += n.mass;
-        if (total == 0 && modeCount(s, b.id) > 0)
+        if (nodeMass[b.id] == 0 && modeCount(s, b.id) > 0)
             c.warning(b.src, 2, fmt::format("BODY {} field MASS: a FLEX body without mass (its NODE masses are 0): its modes have no modal mass, and the mass matrix is singular", b.id));
     }
     for (const NodeSpec& n : s.nodes) {
@@ -473,8 +509,12 @@ bool flexBody(Ctx& c, const char* card, const Origin& src, int body, const std::
     return true;
 }
 
-bool modeExists(const ModelSpec& s, int body, int mode) {
-    return std::any_of(s.modes.begin(), s.modes.end(), [&](const ModeSpec& m) { return m.body == body && m.mode == mode; });
+using KeySet = std::set<std::pair<int, int>>;
+
+KeySet modeKeys(const ModelSpec& s) {
+    KeySet keys;
+    for (const ModeSpec& m : s.modes) keys.insert({m.body, m.mode});
+    return keys;
 }
 
 void checkMStiffMatrices(Ctx& c) {
@@ -508,6 +548,7 @@ void checkMStiffMatrices(Ctx& c) {
 // loads at nodes of the body, a switch only where there is something to switch.
 void checkGeometricStiffness(Ctx& c) {
     const ModelSpec& s = c.spec;
+    const KeySet modes = modeKeys(s);
     for (const GStiffSpec& g : s.gstiff) {
         const char* load = kGsLoadNames[static_cast<int>(g.load)];
         std::string key = isPointLoad(g.load) ? fmt::format("{} {} {} {} {}", g.body, load, g.node, g.i, g.j)
@@ -515,8 +556,8 @@ void checkGeometricStiffness(Ctx& c) {
         if (!flexBody(c, "GSTIFF", g.src, g.body, key)) continue;
         if (isPointLoad(g.load) && !nodeExists(s, g.body, g.node))
             c.error(g.src, 2, fmt::format("GSTIFF {} field NODE: body {} has no node {}", key, g.body, g.node));
-        if (!modeExists(s, g.body, g.i)) c.error(g.src, 3, fmt::format("GSTIFF {} field I: body {} has no MODE {}", key, g.body, g.i));
-        if (!modeExists(s, g.body, g.j)) c.error(g.src, 4, fmt::format("GSTIFF {} field J: body {} has no MODE {}", key, g.body, g.j));
+        if (!modes.count({g.body, g.i})) c.error(g.src, 3, fmt::format("GSTIFF {} field I: body {} has no MODE {}", key, g.body, g.i));
+        if (!modes.count({g.body, g.j})) c.error(g.src, 4, fmt::format("GSTIFF {} field J: body {} has no MODE {}", key, g.body, g.j));
     }
     for (const GeomStiffSpec& g : s.geomstif) {
         std::string key = std::to_string(g.body);
@@ -530,6 +571,10 @@ void checkGeometricStiffness(Ctx& c) {
 
 void checkFlex(Ctx& c) {
     const ModelSpec& s = c.spec;
+    const KeySet modes = modeKeys(s);
+    KeySet originNodes;   // nodes at the body origin (its hinge point)
+    for (const NodeSpec& n : s.nodes)
+        if (isZero(n.pos)) originNodes.insert({n.body, n.node});
     for (const ModeSpec& m : s.modes) {
         std::string key = fmt::format("{} {}", m.body, m.mode);
         if (!flexBody(c, "MODE", m.src, m.body, key)) continue;
@@ -543,23 +588,21 @@ void checkFlex(Ctx& c) {
     for (const ShapeSpec& h : s.shapes) {
         std::string key = fmt::format("{} {} {}", h.body, h.mode, h.node);
         if (!flexBody(c, "SHAPE", h.src, h.body, key)) continue;
-        if (!modeExists(s, h.body, h.mode))
+        if (!modes.count({h.body, h.mode}))
             c.error(h.src, 1, fmt::format("SHAPE {} field MODE: body {} has no MODE {}", key, h.body, h.mode));
         if (!nodeExists(s, h.body, h.node)) {
             c.error(h.src, 2, fmt::format("SHAPE {} field NODE: body {} has no node {}", key, h.body, h.node));
             continue;
         }
-        bool atOrigin = h.node == 0;
-        for (const NodeSpec& n : s.nodes)
-            if (n.body == h.body && n.node == h.node && isZero(n.pos)) atOrigin = true;
+        const bool atOrigin = h.node == 0 || originNodes.count({h.body, h.node});
         if (atOrigin && !(isZero(h.u) && isZero(h.r)))
             c.warning(h.src, 3, fmt::format("SHAPE {} field UX: mode {} moves the origin of body {} (its hinge point)", key, h.mode, h.body));
     }
     for (const MStiffSpec& m : s.mstiff) {
         std::string key = fmt::format("{} {} {}", m.body, m.i, m.j);
         if (!flexBody(c, "MSTIFF", m.src, m.body, key)) continue;
-        if (!modeExists(s, m.body, m.i)) c.error(m.src, 1, fmt::format("MSTIFF {} field I: body {} has no MODE {}", key, m.body, m.i));
-        if (!modeExists(s, m.body, m.j)) c.error(m.src, 2, fmt::format("MSTIFF {} field J: body {} has no MODE {}", key, m.body, m.j));
+        if (!modes.count({m.body, m.i})) c.error(m.src, 1, fmt::format("MSTIFF {} field I: body {} has no MODE {}", key, m.body, m.i));
+        if (!modes.count({m.body, m.j})) c.error(m.src, 2, fmt::format("MSTIFF {} field J: body {} has no MODE {}", key, m.body, m.j));
         // negative diagonal entries: the matrices' check below warns
     }
     checkMStiffMatrices(c);
@@ -567,7 +610,7 @@ void checkFlex(Ctx& c) {
     for (const MInitSpec& m : s.minit) {
         std::string key = fmt::format("{} {}", m.body, m.mode);
         if (!flexBody(c, "MINIT", m.src, m.body, key)) continue;
-        if (!modeExists(s, m.body, m.mode)) c.error(m.src, 1, fmt::format("MINIT {} field MODE: body {} has no MODE {}", key, m.body, m.mode));
+        if (!modes.count({m.body, m.mode})) c.error(m.src, 1, fmt::format("MINIT {} field MODE: body {} has no MODE {}", key, m.body, m.mode));
     }
 }
 
@@ -713,10 +756,11 @@ void checkConnects(Ctx& c) {
         why = toProblem(c.spec, k.to);
         if (!why.empty()) c.error(k.src, 1, fmt::format("{} field TO: {}", label, why));
     }
+    std::set<int> fed;
+    for (const ConnectSpec& k : c.spec.connects)
+        if (k.to.kind == 'A') fed.insert(k.to.id);
     for (const ActuatorSpec& a : c.spec.actuators) {
-        bool fed = std::any_of(c.spec.connects.begin(), c.spec.connects.end(),
-                               [&](const ConnectSpec& k) { return k.to.kind == 'A' && k.to.id == a.id; });
-        if (!fed) c.warning(a.src, 0, fmt::format("ACTUATOR {} field ID: no CONNECT feeds A{}; its command stays 0", a.id, a.id));
+        if (!fed.count(a.id)) c.warning(a.src, 0, fmt::format("ACTUATOR {} field ID: no CONNECT feeds A{}; its command stays 0", a.id, a.id));
     }
 }
 
@@ -777,6 +821,26 @@ std::string intervalProblem(const TimeSpec& t, double dt, double cap, const char
     return "";
 }
 
+// Output names a "did you mean" may offer: the model's hinge coordinates and
+// rates, modal coordinates, devices, functions and the whole-system quantities.
+std::vector<std::string> knownOutputNames(const ModelSpec& s) {
+    std::vector<std::string> v{"ENERGY", "WORK", "HX", "HY", "HZ", "PX", "PY", "PZ"};
+    for (const HingeSpec& h : s.hinges) {
+        const int n = hingeNRot(s, h) + hingeNTran(s, h.id);
+        for (int i = 1; i <= n; ++i) {
+            if (!(h.type == HingeType::Sphere && i <= 3)) v.push_back(fmt::format("H{}.Q{}", h.id, i));
+            v.push_back(fmt::format("H{}.U{}", h.id, i));
+        }
+        if (h.type == HingeType::Sphere)
+            for (int i = 0; i < 4; ++i) v.push_back(fmt::format("H{}.E{}", h.id, i));
+    }
+    for (const ModeSpec& m : s.modes) v.push_back(fmt::format("E{}.{}", m.body, m.mode));
+    for (const SensorSpec& x : s.sensors) v.push_back(fmt::format("S{}", x.id));
+    for (const ActuatorSpec& x : s.actuators) v.push_back(fmt::format("A{}", x.id));
+    for (const FuncSpec& x : s.funcs) v.push_back(fmt::format("F{}", x.id));
+    return v;
+}
+
 // §7 and the run limits (manual/limits.md §8): rows, RK4 steps, sample instants.
 void checkRunLimits(Ctx& c) {
     const ModelSpec& s = c.spec;
@@ -832,11 +896,19 @@ void checkRunControl(Ctx& c) {
             c.error(l.src, 0, fmt::format("LINEAR field TLIN: TLIN must lie in [T0, TF] = [{}, {}], got {}", s.time->t0, s.time->tf, l.tlin));
         if (!(l.delta > 0)) c.error(l.src, 1, fmt::format("LINEAR field DELTA: perturbation must be positive, got {}", l.delta));
     }
+    std::vector<std::string> known;   // built at the first bad name
+    auto suggest = [&](const std::string& name) {
+        if (known.empty()) known = knownOutputNames(s);
+        return didYouMean(name, known);
+    };
     for (const OutputSpec& o : s.outputs) {
         std::optional<OutputName> n = parseOutputName(o.name);
-        if (!n) { c.diags.error(o.loc, fmt::format("OUTPUT field {}: not an output name of the deck format", o.name)); continue; }
+        if (!n) {
+            c.diags.error(o.loc, fmt::format("OUTPUT field {}: not an output name of the deck format{}", o.name, suggest(o.name)));
+            continue;
+        }
         std::string why = outputNameProblem(s, *n);
-        if (!why.empty()) c.diags.error(o.loc, fmt::format("OUTPUT field {}: {}", o.name, why));
+        if (!why.empty()) c.diags.error(o.loc, fmt::format("OUTPUT field {}: {}{}", o.name, why, suggest(o.name)));
     }
 }
 
@@ -920,6 +992,7 @@ void checkRealism(const ModelSpec& spec, Diagnostics& diags) {
 
 void validate(const ModelSpec& spec, Diagnostics& diags) {
     if (!spec.topRead) return;   // an unread deck has one error, not one per missing card
+    const SpecIndexScope index(spec);   // the find*/count queries below in O(log n)
     checkFreqResp(spec, diags);
     checkRealism(spec, diags);
     Ctx c{spec, diags};

@@ -123,6 +123,33 @@ std::vector<int> pathSpeeds(const Model& m, int k) {
     return v;
 }
 
+// For each body, one free speed of the body or of its nearest ancestor that has
+// one (-1: none up to the inertial frame). Memoized walk, O(n) over the tree.
+std::vector<int> representativeSpeeds(const Model& m) {
+    const size_t n = m.bodies.size();
+    std::vector<int> rep(n, -1);
+    std::vector<char> done(n, 0);
+    std::vector<int> path;
+    for (size_t k = 0; k < n; ++k) {
+        int j = static_cast<int>(k);
+        while (j >= 0 && !done[static_cast<size_t>(j)]) {
+            path.push_back(j);
+            j = m.bodies[static_cast<size_t>(j)].parent;
+        }
+        int above = j >= 0 ? rep[static_cast<size_t>(j)] : -1;
+        for (size_t i = path.size(); i-- > 0;) {   // from the top down
+            const int b = path[i];
+            std::vector<int> own;
+            bodySpeeds(m, b, false, own);
+            above = own.empty() ? above : own.front();
+            rep[static_cast<size_t>(b)] = above;
+            done[static_cast<size_t>(b)] = 1;
+        }
+        path.clear();
+    }
+    return rep;
+}
+
 int root(std::vector<int>& parent, int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
@@ -135,13 +162,16 @@ PlantFeedthrough plantFeedthrough(const Model& m, const Devices& d) {
     // spins and the speeds of its ancestors are coupled.
     std::vector<int> block(static_cast<size_t>(m.ns));
     for (int i = 0; i < m.ns; ++i) block[i] = i;
+    // Linking a body's speeds to one speed of its nearest ancestor with speeds is
+    // enough (that one is linked to its own ancestors): O(n), not O(n · depth).
+    const std::vector<int> rep = representativeSpeeds(m);
     for (size_t k = 0; k < m.bodies.size(); ++k) {
         std::vector<int> own;
         bodySpeeds(m, static_cast<int>(k), true, own);
         if (own.empty()) continue;
-        std::vector<int> linked = pathSpeeds(m, m.bodies[k].parent);
-        linked.insert(linked.end(), own.begin(), own.end());
-        for (int s : linked) block[root(block, s)] = root(block, own.front());
+        const int parent = m.bodies[k].parent;
+        if (parent >= 0 && rep[static_cast<size_t>(parent)] >= 0) own.push_back(rep[static_cast<size_t>(parent)]);
+        for (int s : own) block[root(block, s)] = root(block, own.front());
     }
     auto blocksOf = [&](const std::vector<int>& speeds) {
         std::vector<int> v;
