@@ -45,4 +45,12 @@ private:
     std::vector<Diagnostic> list_;
 };
 
+// The candidate nearest to `name` (edit distance, ignoring case, a swap of two
+// neighbours counting 1) when it is close enough to be a typo — at most 1 edit
+// for names of up to 4 characters, 2 for longer ones — else "".
+std::string nearestName(const std::string& name, const std::vector<std::string>& candidates);
+
+// `; did you mean "X"?` for nearestName, or "".
+std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates);
+
 }  // namespace tt

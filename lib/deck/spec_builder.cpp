@@ -773,7 +773,9 @@ void buildCard(const Deck& deck, const Card& card, ModelSpec& spec, Diagnostics&
     const CardDef* def = findCardDef(card.name);
     auto b = builders().find(card.name);
     if (!def || b == builders().end()) {
-        diags.error(card.loc, fmt::format("unknown card \"{}\"", card.name));
+        std::vector<std::string> known{"TITLE", "INCLUDE", "USERLIB"};
+        for (const auto& [name, builder] : builders()) known.push_back(name);
+        diags.error(card.loc, fmt::format("unknown card \"{}\"{}", card.name, didYouMean(card.name, known)));
         return;
     }
     CardFields fields(card, def, diags);

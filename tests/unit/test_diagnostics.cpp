@@ -20,3 +20,16 @@ TEST_CASE("diagnostics keep 50 errors and count the rest") {
     d.print(os);
     CHECK(os.str().find("10 more errors not shown") != std::string::npos);
 }
+
+TEST_CASE("did you mean: the nearest known name within a typo's distance") {
+    const std::vector<std::string> cards{"BODY", "HINGE", "HSPRING", "OUTPUT", "TIME", "TF", "SS"};
+    CHECK(nearestName("BODDY", cards) == "BODY");        // one insertion
+    CHECK(nearestName("hinge", cards).empty());          // the same name is not a typo of itself
+    CHECK(nearestName("HINEG", cards) == "HINGE");       // two neighbours swapped: one edit
+    CHECK(nearestName("OUTPT", cards) == "OUTPUT");
+    CHECK(nearestName("TIMX", cards) == "TIME");         // up to 4 characters: one edit
+    CHECK(nearestName("TIXX", cards).empty());           // two edits in a short name: no guess
+    CHECK(nearestName("GRAVITY", cards).empty());        // nothing near
+    CHECK(didYouMean("HSPRNG", cards) == "; did you mean \"HSPRING\"?");
+    CHECK(didYouMean("XYZZY", cards).empty());
+}
