@@ -283,18 +283,27 @@ std::string linText(const LinearModel& lm, const std::string& title, const std::
             if (std::abs(a.l) != std::abs(b.l)) return std::abs(a.l) < std::abs(b.l);
             return a.l.imag() < b.l.imag();
         });
-        s += "Eigenvalues (sorted by frequency)\n";
+        // rigid-body (free) modes: |λ| at most kRigidEigenvalue of the largest |λ|; the
+        // differences leave them at round-off size, where a damping ratio is noise
+        const double largest = std::abs(evs.back().l);
+        s += "Eigenvalues (sorted by frequency; \"rigid\": a rigid-body mode, |lambda| <= "
+             + fmt::format("{:g}", kRigidEigenvalue) + " x the largest |lambda|)\n";
         s += fmt::format("{:>4}{:>15}{:>15}{:>13}{:>11}  {}\n", "#", "real", "imag", "freq (Hz)", "damping", "dominant states");
         for (size_t i = 0; i < evs.size(); ++i) {
             const double wn = std::abs(evs[i].l);
+            const bool rigid = wn <= kRigidEigenvalue * largest;
             const double zeta = wn > 0 ? -evs[i].l.real() / wn : 0.0;
             std::vector<int> idx(evs[i].v.size());
             for (size_t k = 0; k < idx.size(); ++k) idx[k] = static_cast<int>(k);
             std::sort(idx.begin(), idx.end(), [&](int a, int b) { return std::abs(evs[i].v(a)) > std::abs(evs[i].v(b)); });
             std::string dom;
             for (size_t k = 0; k < std::min<size_t>(3, idx.size()); ++k) dom += (k ? " " : "") + lm.stateNames[idx[k]];
-            s += fmt::format("{:>4}{:>15.6e}{:>15.6e}{:>13.6g}{:>11.4g}  {}\n", i + 1, evs[i].l.real(), evs[i].l.imag(),
-                             wn / (2 * M_PI), zeta, dom);
+            if (rigid)
+                s += fmt::format("{:>4}{:>15.6e}{:>15.6e}{:>13}{:>11}  {}\n", i + 1, evs[i].l.real(), evs[i].l.imag(), 0,
+                                 "rigid", dom);
+            else
+                s += fmt::format("{:>4}{:>15.6e}{:>15.6e}{:>13.6g}{:>11.4g}  {}\n", i + 1, evs[i].l.real(),
+                                 evs[i].l.imag(), wn / (2 * M_PI), zeta, dom);
         }
     }
     for (const FreqResponse& r : fr) {

@@ -37,6 +37,12 @@ struct FreqResponse {
 };
 std::vector<FreqResponse> frequencyResponses(const ModelSpec& spec, const LinearModel& lm);
 
+// An eigenvalue whose magnitude is at most this fraction of the largest one is a
+// rigid-body mode in the .lin table: the central differences (relative error
+// about 1e-10) leave a zero eigenvalue, and the ±sqrt of that error for a double
+// one, well below it, and no damping ratio is printed for it.
+inline constexpr double kRigidEigenvalue = 1e-4;
+
 // PREFIX.lin text: every matrix as a labelled table, eigenvalues sorted by
 // frequency with natural frequency (Hz), damping ratio and dominant states,
 // and the FREQRESP tables.

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <cmath>
 #include <complex>
+#include <sstream>
 #include <fmt/format.h>
 #include "fixture.hpp"
 #include "lin/linearize.hpp"
@@ -393,4 +394,43 @@ TEST_CASE("CLOSED linearization with a continuous USER block: its state is U<id>
     CHECK(lm.A(1, 1) == doctest::Approx(KD / J).epsilon(1e-8));
     CHECK(lm.A(1, 2) == doctest::Approx(KI / J).epsilon(1e-8));
     CHECK(lm.A(2, 0) == doctest::Approx(1.0).epsilon(1e-8));
+}
+
+TEST_CASE("the .lin eigenvalue table marks rigid-body modes instead of printing a damping ratio of noise") {
+    // A free coordinate (a double zero eigenvalue, perturbed to ±1e-10 as the
+    // central differences leave it) beside an undamped 1 rad/s oscillator: the
+    // damping ratio of +1e-10 would print as -1. Rigid: |λ| <= 1e-4 of the largest.
+    LinearModel lm;
+    lm.stateNames = {"Q1", "U1", "Q2", "U2"};
+    lm.A = Eigen::MatrixXd::Zero(4, 4);
+    lm.A(0, 1) = 1;
+    lm.A(1, 0) = 1e-20;   // λ = ±1e-10
+    lm.A(2, 3) = 1;
+    lm.A(3, 2) = -1;      // λ = ±j, 1/2π Hz
+    lm.B = Eigen::MatrixXd::Zero(4, 0);
+    lm.C = Eigen::MatrixXd::Zero(0, 4);
+    lm.D = Eigen::MatrixXd::Zero(0, 0);
+    const std::string text = linText(lm, "rigid");
+    INFO(text);
+    std::istringstream in(text.substr(text.find("Eigenvalues")));
+    std::string line, heading;
+    std::getline(in, heading);
+    CHECK(heading.find("\"rigid\": a rigid-body mode, |lambda| <= 0.0001 x the largest |lambda|") != std::string::npos);
+    std::getline(in, line);   // column names
+    int rigid = 0, oscillating = 0;
+    for (int k = 0; k < 4 && std::getline(in, line); ++k) {
+        std::istringstream row(line);
+        std::string n, re, im, freq, damping;
+        row >> n >> re >> im >> freq >> damping;
+        if (damping == "rigid") {
+            ++rigid;
+            CHECK(freq == "0");
+        } else {
+            ++oscillating;
+            CHECK(std::stod(freq) == doctest::Approx(1 / (2 * M_PI)).epsilon(1e-6));
+            CHECK(std::abs(std::stod(damping)) < 1e-12);
+        }
+    }
+    CHECK(rigid == 2);
+    CHECK(oscillating == 2);
 }
