@@ -945,6 +945,29 @@ void warnUnusedNodes(Ctx& c) {
 
 }  // namespace
 
+// FREQRESP frequencies must be representable: 2 pi f neither overflows nor is
+// subnormal, and the points differ in the 7 digits the table prints.
+void checkFreqRange(const FreqRespSpec& f, Diagnostics& diags) {
+    constexpr double kMaxHz = 1e300;   // 2 pi f, and f times the largest state scale, stay finite
+    constexpr double kMinStep = 1e-6;  // neighbouring points differ by more than the printed 6.6 digits
+    if (!(f.fmin > 0) || !(f.fmax > f.fmin) || f.npts < 2) return;   // the card's own checks report these
+    if (f.fmin < std::numeric_limits<double>::min())
+        diags.error(f.src.at(2), fmt::format("FREQRESP field FMIN: {:g} Hz is below the smallest normal number "
+                                             "2.2e-308 (give FMIN of at least 1e-300 Hz)", f.fmin));
+    else if (f.fmin < 1e-300)
+        diags.error(f.src.at(2), fmt::format("FREQRESP field FMIN: {:g} Hz is too small to be represented "
+                                             "(give FMIN of at least 1e-300 Hz)", f.fmin));
+    if (f.fmax > kMaxHz)
+        diags.error(f.src.at(3), fmt::format("FREQRESP field FMAX: {:g} Hz is too large (2 pi f overflows near "
+                                             "2.9e307; give FMAX of at most {:g} Hz)", f.fmax, kMaxHz));
+    const double ratio = std::pow(f.fmax / f.fmin, 1.0 / (f.npts - 1)) - 1;
+    if (std::isfinite(ratio) && ratio < kMinStep)
+        diags.error(f.src.at(3), fmt::format("FREQRESP field FMAX: FMIN {:g} to FMAX {:g} Hz in {} points puts "
+                                             "neighbouring points {:.2g} apart (relative), closer than the 7 digits "
+                                             "the table prints: widen the range or give fewer points",
+                                             f.fmin, f.fmax, f.npts, ratio));
+}
+
 // FREQRESP (extension): needs LINEAR; its input an actuator, its output a sensor.
 void checkFreqResp(const ModelSpec& spec, Diagnostics& diags) {
     for (const FreqRespSpec& f : spec.freqresp) {
@@ -954,6 +977,7 @@ void checkFreqResp(const ModelSpec& spec, Diagnostics& diags) {
             diags.error(f.src.at(0), fmt::format("FREQRESP field INPUT: no ACTUATOR {}", f.input.id));
         if (!findSensor(spec, f.output.id))
             diags.error(f.src.at(1), fmt::format("FREQRESP field OUTPUT: no SENSOR {}", f.output.id));
+        checkFreqRange(f, diags);
     }
 }
 
