@@ -89,6 +89,27 @@ bool callUser(const Impl& m, int ui, UserCall call, double t, const ControllerSt
     return false;
 }
 
+// callUser, then the values the block returned must be finite: a NaN is named
+// by the block and the output or state it came from, not by a force downstream.
+bool callUserChecked(const Impl& m, int ui, UserCall call, double t, const ControllerState& s, ControllerWork& w) {
+    if (!callUser(m, ui, call, t, s, w)) return false;
+    const Impl::UserBlock& u = m.users[static_cast<size_t>(ui)];
+    const tt_user_block& b = w.user[static_cast<size_t>(ui)];
+    const bool outputs = call == UserCall::Output;
+    const double* v = outputs ? b.out : call == UserCall::Derivative ? b.xdot : b.x;
+    const int n = outputs ? u.card.nout : u.card.nstate;
+    for (int k = 0; k < n; ++k) {
+        if (std::isfinite(v[k])) continue;
+        static constexpr const char* what[] = {"output", "state derivative", "updated state"};
+        w.error = fmt::format("USER {} {} {} ({}) is {} at t={}: the user block returned a value that is not finite",
+                              u.card.id, what[static_cast<int>(call)], k + 1,
+                              outputs ? fmt::format("U{}.{}", u.card.id, k + 1) : fmt::format("U{}.X{}", u.card.id, k + 1),
+                              v[k], t);
+        return false;
+    }
+    return true;
+}
+
 // USER inputs from the quadruple's output rows.
 void userInputs(const Impl& m, int ui, const ControllerState& s, ControllerWork& w) {
     const Impl::UserBlock& u = m.users[static_cast<size_t>(ui)];
@@ -108,7 +129,7 @@ void fillSources(const Impl& m, std::span<const double> sensors, std::span<const
 // Continuous USER blocks without feed-through: outputs from t and x only.
 bool contUserOutputs(const Impl& m, double t, const ControllerState& s, ControllerWork& w) {
     for (int ui : m.contUserNoFt) {
-        if (!callUser(m, ui, UserCall::Output, t, s, w)) return false;
+        if (!callUserChecked(m, ui, UserCall::Output, t, s, w)) return false;
         const Impl::UserBlock& u = m.users[static_cast<size_t>(ui)];
         for (int k = 0; k < u.card.nout; ++k) w.u[u.out0 + k] = w.userOut[static_cast<size_t>(u.bufOut + k)];
     }
@@ -131,7 +152,7 @@ bool runStep(const Impl& m, const Impl::Step& st, double t, const ControllerStat
         const bool sampled = u.card.period > 0;
         if (sampled && !(due && (*due)[static_cast<size_t>(u.group)])) return true;
         userInputs(m, st.index, s, w);
-        if (!callUser(m, st.index, UserCall::Output, t, s, w)) return false;
+        if (!callUserChecked(m, st.index, UserCall::Output, t, s, w)) return false;
         for (int k = 0; k < u.card.nout; ++k) {
             const double v = w.userOut[static_cast<size_t>(u.bufOut + k)];
             w.u[u.out0 + k] = v;
@@ -186,7 +207,7 @@ bool Controller::evaluate(double t, std::span<const double> sensors, std::span<c
     }
     for (int ui : m.contUserStates) {
         userInputs(m, ui, s, w);
-        if (!callUser(m, ui, UserCall::Derivative, t, s, w)) return false;
+        if (!callUserChecked(m, ui, UserCall::Derivative, t, s, w)) return false;
         const Impl::UserBlock& u = m.users[static_cast<size_t>(ui)];
         for (int j = 0; j < u.card.nstate; ++j) xd[u.x0 + j] = w.userXdot[static_cast<size_t>(u.bufX + j)];
     }
@@ -230,7 +251,7 @@ bool Controller::sample(double t, std::span<const double> sensors, std::span<con
         const Impl::UserBlock& u = m.users[ui];
         if (u.card.period <= 0 || !due[static_cast<size_t>(u.group)] || u.card.nstate == 0) continue;
         for (int j = 0; j < u.card.nin; ++j) w.userIn[static_cast<size_t>(u.bufIn + j)] = w.r[u.in0 + j];
-        if (!callUser(m, static_cast<int>(ui), UserCall::Update, t, s, w)) return false;
+        if (!callUserChecked(m, static_cast<int>(ui), UserCall::Update, t, s, w)) return false;
         for (int j = 0; j < u.card.nstate; ++j) s.xus[u.x0 + j] = w.userX[static_cast<size_t>(u.bufX + j)];
     }
     for (size_t g = 0; g < m.periods.size(); ++g)

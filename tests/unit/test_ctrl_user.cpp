@@ -123,3 +123,16 @@ TEST_CASE("ctrl user: FEEDTHRU 1 closes an algebraic loop, FEEDTHRU 0 does not")
     m.users[0].feedthru = 0;
     build(m);
 }
+
+TEST_CASE("ctrl user: a value that is not finite is named by its block and output") {
+    // KP 1e308 times an error of 10 overflows to inf: the message names U1.1, not
+    // the force it would have become on a hinge downstream
+    REQUIRE(std::filesystem::exists(pdLib()));
+    const Controller c = build(pdSpec(0, {1e308, 0, 0}));
+    ControllerState st = c.initialState();
+    ControllerWork w = c.workspace();
+    const double s[] = {10.0, 0.0};
+    double cmd[1], xd[1];
+    CHECK_FALSE(c.evaluate(0.25, s, {}, st, w, cmd, xd));
+    CHECK(w.error == "USER 1 output 1 (U1.1) is inf at t=0.25: the user block returned a value that is not finite");
+}
