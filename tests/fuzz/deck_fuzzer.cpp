@@ -1,8 +1,12 @@
-// libFuzzer target for the deck layer (../../shared/spec/deck.md §1):
+// libFuzzer target for the deck layer (../../shared/spec/deck.md §1) and past it:
 //   readDeck -> buildSpec -> validate (when no errors so far) -> writeDeck,
 // and, for a deck without syntax errors (readDeck + buildSpec clean), the
 // round-trip rule "reading a written deck and writing it again gives the same
-// bytes": write(read(write(x))) == write(x). A violation aborts.
+// bytes": write(read(write(x))) == write(x). A violation aborts. A deck that
+// also validates clean goes on: buildModel, the controller build (checkController,
+// USER blocks through the fixture library userctl/pd_user.so), and a short
+// simulation (at most 20 print rows and kSimBudget integrator steps, models of
+// at most 30 speeds) with its linearization when the deck asks for one.
 //
 // Input layout: the bytes before the first NUL are the top deck (deck.dat);
 // the bytes after it, if any, are written to part.dat, which the top deck may
@@ -10,7 +14,10 @@
 // is also the working directory, pre-filled with the sample decks and the
 // include helpers of tests/bad (inc/...), so INCLUDE cards have real targets.
 // An input whose INCLUDE card names an absolute path or contains ".." is
-// skipped: the harness never reads outside its folder (no /dev/zero, FIFOs).
+// skipped — except the special files the reader must refuse without reading
+// them: /dev/zero, /dev/urandom, /dev/null and the FIFO "pipe" in the folder.
+// A USERLIB card must name the fixture userctl/pd_user.so and its entry pd_user
+// (any other library would run its code, which is not under test here).
 //
 // Build and run: tests/fuzz/run.sh SECONDS. To replay inputs, give absolute
 // paths (the working directory changes before libFuzzer reads its arguments):
@@ -25,8 +32,12 @@
 #include <string_view>
 #include <system_error>
 #include <unistd.h>
+#include <sys/stat.h>
 #include "deck/deck.hpp"
+#include "dyn/model.hpp"
+#include "lin/linearize.hpp"
 #include "model/validate.hpp"
+#include "sim/simulate.hpp"
 
 #ifndef TT_FUZZ_ROOT
 #define TT_FUZZ_ROOT "."
@@ -74,6 +85,14 @@ bool unsafeInclude(std::string_view text) {
             for (int k = 0; k < 7; ++k)
                 if ((line[k] & ~0x20) != kName[k]) { inc = false; break; }
             if (inc) {
+                std::string_view path = line.substr(7);
+                while (!path.empty() && (path.front() == ' ' || path.front() == ',')) path.remove_prefix(1);
+                while (!path.empty() && path.back() == ' ') path.remove_suffix(1);
+                if (path == "/dev/zero" || path == "/dev/urandom" || path == "/dev/null" || path == "pipe") {
+                    if (nl == std::string_view::npos) break;
+                    start = nl + 1;
+                    continue;   // special files the reader must refuse quickly
+                }
                 if (line.find("..") != std::string_view::npos) return true;
                 size_t p = 7;
                 while (p < line.size() && (line[p] == ' ' || line[p] == ',')) ++p;
@@ -89,6 +108,62 @@ bool unsafeInclude(std::string_view text) {
         start = nl + 1;
     }
     return false;
+}
+
+// True when a USERLIB line names anything but the fixture library and entry.
+bool unsafeUserLib(std::string_view text) {
+    size_t start = 0;
+    while (start <= text.size()) {
+        size_t nl = text.find('\n', start);
+        size_t end = nl == std::string_view::npos ? text.size() : nl;
+        std::string_view line = text.substr(start, end - start);
+        bool lib = line.size() >= 7;
+        static const char kName[] = "USERLIB";
+        for (int k = 0; lib && k < 7; ++k)
+            if ((line[k] & ~0x20) != kName[k]) lib = false;
+        if (lib) {
+            const size_t at = line.find("userctl/pd_user.so");
+            if (at == std::string_view::npos || line.find("..") != std::string_view::npos) return true;
+            std::string_view rest = line.substr(at + 18);
+            while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+            while (!rest.empty() && rest.back() == ' ') rest.remove_suffix(1);
+            if (rest != "pd_user") return true;
+            if (line.substr(0, at).find('/') != std::string_view::npos) return true;
+        }
+        if (nl == std::string_view::npos) break;
+        start = nl + 1;
+    }
+    return false;
+}
+
+// Thrown from the progress callback when a simulation exceeds its step budget
+// (thrown between integrator steps, never through GSL).
+struct Budget {};
+constexpr long kSimBudget = 2000;
+
+// Builds the model and controller of a clean deck and runs it briefly.
+void runModel(tt::ModelSpec spec) {
+    tt::Diagnostics d;
+    tt::Model model = tt::buildModel(spec, d);
+    if (d.hasErrors()) return;
+    tt::checkController(spec, model, d);
+    if (d.hasErrors() || model.ns > 30 || !spec.time) return;
+    tt::TimeSpec& t = *spec.time;
+    t.tf = std::min(t.tf, t.t0 + 20 * t.printdt);   // at most 20 rows
+    if (spec.linear) spec.linear->tlin = std::min(std::max(spec.linear->tlin, t.t0), t.tf);
+    long calls = 0;
+    tt::StateHook hook;
+    if (spec.linear) {
+        hook.at = spec.linear->tlin;
+        hook.call = [&](tt::Plant& plant, double at, const std::vector<double>& y) {
+            tt::LinearModel lm = tt::linearize(spec, plant, at, y);
+            (void)tt::linText(lm, spec.title, tt::frequencyResponses(spec, lm));
+        };
+    }
+    try {
+        (void)tt::simulate(spec, model, [&](double) { if (++calls > kSimBudget) throw Budget{}; }, hook);
+    } catch (const Budget&) {
+    }
 }
 
 [[noreturn]] void fail(const char* what, const std::string& a, const std::string& b) {
@@ -114,6 +189,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
     // the hand-written good decks, the sample decks.
     copyInto(fs::path(root) / "tests/bad", gDir);
     copyInto(fs::path(root) / "tests/decks/good", gDir);
+    copyInto(fs::path(root) / "data/userctl", fs::path(gDir) / "userctl");   // the fixture USER library
+    (void)::mkfifo((fs::path(gDir) / "pipe").c_str(), 0600);                 // INCLUDE pipe must not block
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(fs::path(root) / "data", ec))
         if (e.path().extension() == ".dat") copyInto(e.path(), fs::path(gDir) / e.path().filename());
@@ -129,7 +206,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     size_t nul = in.find('\0');
     std::string_view top = in.substr(0, nul);
     std::string_view part = nul == std::string_view::npos ? std::string_view() : in.substr(nul + 1);
-    if (unsafeInclude(top) || unsafeInclude(part)) return -1;   // not kept in the corpus
+    if (unsafeInclude(top) || unsafeInclude(part) || unsafeUserLib(top) || unsafeUserLib(part))
+        return -1;   // not kept in the corpus
 
     std::remove("w1.dat");
     std::remove("part.dat");
@@ -175,5 +253,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     std::string twice = tt::writeDeck(*deck2);
     if (twice != once) fail("write(read(write(x))) != write(x)", once, twice);
+    if (diags.errorCount() == 0) runModel(std::move(spec));
     return 0;
 }
