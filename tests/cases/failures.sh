@@ -340,3 +340,32 @@ check "linfail" "stderr does not call the simulation failed" bash -c "! grep -q 
 { cat data/pendulum.dat; echo "LINEAR,1.0,1e-6"; } > "$T/decks/linok.dat"
 "$TT" "$T/decks/linok.dat" -o "$T/linok" > /dev/null 2>&1
 check "linfail" "DELTA 1e-6 linearizes (exit 0, .m written)" test $? -eq 0 -a -s "$T/linok.m"
+
+# ------------------------------------------------ special files as decks
+# A deck or INCLUDE that is a device or a FIFO is refused without reading it
+# (memory grew until killed; a FIFO blocked forever), by treetops and by
+# treeset --rewrite, which uses the same reader.
+TS="$BIN/treeset"
+mkfifo "$T/pipe"
+{ cat data/pendulum.dat; echo "INCLUDE $T/pipe"; } > "$T/decks/fifo.dat"
+timeout 10 "$TT" --check "$T/decks/fifo.dat" > /dev/null 2> "$T/fifo.err"
+rc=$?
+check "special" "INCLUDE of a FIFO: exit 2 at once (not blocked)" test $rc -eq 2
+check "special" "INCLUDE of a FIFO: the error names it, at the INCLUDE card" \
+    grep -q "fifo.dat:13:9: error: cannot read INCLUDE file \"$T/pipe\": not a regular file" "$T/fifo.err"
+timeout 10 "$TT" /dev/zero -o "$T/zero" > /dev/null 2> "$T/zero.err"
+rc=$?
+check "special" "the deck /dev/zero: exit 2 at once" test $rc -eq 2
+check "special" "the deck /dev/zero: one error, nothing written" \
+    bash -c "[ \$(wc -l < '$T/zero.err') -eq 1 ] && [ ! -e '$T/zero.out' ] && [ ! -e '$T/zero.csv' ]"
+if [ -x "$TS" ]; then
+    for special in /dev/zero "$T/pipe"; do
+        timeout 10 "$TS" --rewrite "$special" "$T/rewritten.dat" > /dev/null 2> "$T/rw.err"
+        rc=$?
+        check "special" "treeset --rewrite $special: exit 2 at once, not a regular file" \
+            bash -c "[ $rc -eq 2 ] && grep -q 'not a regular file' '$T/rw.err' && [ ! -e '$T/rewritten.dat' ]"
+    done
+    timeout 10 "$TS" --rewrite "$T/decks/fifo.dat" "$T/rewritten.dat" > /dev/null 2>&1
+    rc=$?
+    check "special" "treeset --rewrite of a deck INCLUDEing a FIFO: exit 2 at once" test $rc -eq 2
+fi
