@@ -15,6 +15,7 @@
 #include "sim/report.hpp"
 #include "sim/simulate.hpp"
 #include "util/files.hpp"
+#include "campaign.hpp"
 
 namespace {
 
@@ -22,6 +23,7 @@ const char* kUsage =
     "usage: treetops DECK [-o PREFIX]   simulate DECK, write PREFIX.out/.csv (.lin/.m with LINEAR)\n"
     "       treetops --check DECK       validate DECK and print a model summary\n"
     "       treetops --plot DECK [-o P]  simulate, then plot every output into P.png (treeplot)\n"
+    "       treetops campaign SUBCOMMAND ...  parameter sweeps and Monte Carlo (treetops campaign --help)\n"
     "       treetops --help | --version\n"
     "PREFIX defaults to the deck's path without its extension.\n";
 
@@ -57,6 +59,7 @@ struct Progress {
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::string(argv[1]) == "campaign") return campaignMain(argc, argv);   // manual/campaigns.md
     std::string deckPath, prefix;
     bool check = false, plot = false;
     for (int i = 1; i < argc; ++i) {

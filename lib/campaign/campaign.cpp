@@ -1,0 +1,520 @@
+#include "campaign/campaign.hpp"
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+#include "campaign/draws.hpp"
+#include "deck/cards.hpp"
+#include "deck/document.hpp"
+#include "deck/format.hpp"
+#include "dyn/model.hpp"
+#include "model/validate.hpp"
+#include "sim/simulate.hpp"
+#include "util/files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tt::campaign {
+namespace {
+
+constexpr int kMaxRuns = 100000;   // five-digit run folders
+
+std::string upper(std::string s) {
+    for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return s;
+}
+
+bool isCampaignCard(const std::string& name) { return name == "CAMPAIGN" || name == "VARY" || name == "CORREL"; }
+
+// Parses the VARY/CAMPAIGN/CORREL cards; one instance per campaign file.
+class Parser {
+public:
+    Parser(Campaign& c, Diagnostics& d) : c_(c), diags_(d) {}
+    void run();
+
+private:
+    void campaignCard(const Card& card);
+    void varyCard(const Card& card);
+    void correlCard(const Card& card);
+    bool number(const Card& card, int i, const char* field, double& v);
+    bool findTarget(const Card& card, Variable& v);
+    void checkParams(const Card& card, Variable& v);
+    void buildCorrelation();
+
+    Campaign& c_;
+    Diagnostics& diags_;
+    bool seen_ = false;
+    struct Correl { int a, b; double rho; SourceLoc loc; };
+    std::vector<Correl> correls_;
+};
+
+bool Parser::number(const Card& card, int i, const char* field, double& v) {
+    const Field& f = card.fields[i];
+    if (f.text.empty()) {
+        diags_.error(f.loc, fmt::format("{} field {}: a number is required", card.name, field));
+        return false;
+    }
+    if (parseReal(f.text, v) != RealStatus::Ok) {
+        diags_.error(f.loc, fmt::format("{} field {}: expected a number, got \"{}\"", card.name, field, f.text));
+        return false;
+    }
+    return true;
+}
+
+void Parser::campaignCard(const Card& card) {
+    if (seen_) diags_.error(card.loc, "CAMPAIGN card given twice: keep one");
+    seen_ = true;
+    const Field& seed = card.fields[0];
+    const Field& runs = card.fields[1];
+    if (!seed.text.empty()) {
+        char* end = nullptr;
+        const unsigned long long s = std::strtoull(seed.text.c_str(), &end, 10);
+        if (*end || seed.text[0] == '-') diags_.error(seed.loc, fmt::format("CAMPAIGN field SEED: expected a non-negative integer, got \"{}\"", seed.text));
+        c_.seed = s;
+    }
+    if (!runs.text.empty()) {
+        std::optional<int> n = parseInteger(runs.text);
+        if (!n || *n < 1 || *n > kMaxRuns) diags_.error(runs.loc, fmt::format("CAMPAIGN field RUNS: expected an integer from 1 to {}, got \"{}\"", kMaxRuns, runs.text));
+        else c_.repeats = *n;
+    }
+    for (size_t i = 2; i < card.fields.size(); ++i)
+        if (!card.fields[i].text.empty()) diags_.error(card.fields[i].loc, "CAMPAIGN card: only SEED and RUNS are fields; remove the rest");
+}
+
+// The key of a card as VARY names it: its key fields joined by '/', integers normalized.
+std::string cardKey(const Card& card) {
+    const CardDef* def = findCardDef(card.name);
+    std::string key;
+    for (int i = 0; def && i < def->nkey && i < static_cast<int>(card.fields.size()); ++i) {
+        std::string t = upper(card.fields[i].text);
+        if (std::optional<int> n = parseInteger(t)) t = std::to_string(*n);
+        key += (i ? "/" : "") + t;
+    }
+    return key;
+}
+
+std::string normalKey(const std::string& text) {
+    std::string key, part;
+    size_t from = 0;
+    while (true) {
+        const size_t slash = text.find('/', from);
+        part = upper(text.substr(from, slash == std::string::npos ? std::string::npos : slash - from));
+        if (std::optional<int> n = parseInteger(part)) part = std::to_string(*n);
+        key += (from ? "/" : "") + part;
+        if (slash == std::string::npos) return key;
+        from = slash + 1;
+    }
+}
+
+bool Parser::findTarget(const Card& card, Variable& v) {
+    const std::string name = upper(card.fields[1].text);
+    const std::string key = normalKey(card.fields[2].text);
+    const std::string field = upper(card.fields[3].text);
+    const CardDef* def = findCardDef(name);
+    if (!def) {
+        diags_.error(card.fields[1].loc, fmt::format("VARY field CARD: \"{}\" is not a card with fields (manual/deck-reference.md names them)", card.fields[1].text));
+        return false;
+    }
+    int found = 0;
+    for (int i = 0; i < static_cast<int>(c_.deck->cards.size()); ++i) {
+        const Card& k = c_.deck->cards[i];
+        if (k.name != name || c_.campaignCard[i] || k.bad || cardKey(k) != key) continue;
+        v.card = i;
+        ++found;
+    }
+    if (found != 1) {
+        diags_.error(card.fields[2].loc, found == 0
+            ? fmt::format("VARY {}: the deck has no {} card with key \"{}\" (the key is the card's key fields joined by '/', e.g. 1/2 for HINIT 1 DOF 2)", v.name, name, key)
+            : fmt::format("VARY {}: the deck has {} {} cards with key \"{}\"; a varied card must be unique", v.name, found, name, key));
+        return false;
+    }
+    v.field = -1;
+    for (int i = 0; i < static_cast<int>(def->fields.size()); ++i)
+        if (field == def->fields[i].name) v.field = i;
+    if (v.field < 0) {
+        std::optional<int> n = parseInteger(field);
+        if (n && *n >= 1) v.field = *n - 1;
+    }
+    const FieldKind kind = v.field < 0 ? FieldKind::Unused : fieldKind(*def, v.field);
+    if (v.field < 0 || kind == FieldKind::Unused) {
+        diags_.error(card.fields[3].loc, fmt::format("VARY {}: {} has no field \"{}\" (give a field name of the deck reference or its number)", v.name, name, card.fields[3].text));
+        return false;
+    }
+    if (kind == FieldKind::Text) {
+        diags_.error(card.fields[3].loc, fmt::format("VARY {}: {} field {} is a keyword; only numeric fields vary", v.name, name, field));
+        return false;
+    }
+    if (v.field >= static_cast<int>(c_.deck->cards[v.card].fields.size())) {
+        diags_.error(card.fields[3].loc, fmt::format("VARY {}: the {} {} card has no line for field {}; write the card with a value there first", v.name, name, key, field));
+        return false;
+    }
+    v.integer = kind == FieldKind::Int;
+    return true;
+}
+
+void Parser::checkParams(const Card& card, Variable& v) {
+    const size_t np = v.params.size();
+    auto need = [&](size_t n, const char* what) {
+        if (np == n) return true;
+        diags_.error(card.fields[4].loc, fmt::format("VARY {}: {} takes {} ({} given)", v.name, card.fields[4].text, what, np));
+        return false;
+    };
+    auto bad = [&](const std::string& what) { diags_.error(card.fields[4].loc, fmt::format("VARY {}: {}", v.name, what)); };
+    switch (v.how) {
+    case How::List:
+        if (np == 0) bad("LIST needs at least one value after it");
+        break;
+    case How::Lin:
+    case How::Log:
+        if (!need(3, "FROM, TO and the number of points N")) break;
+        if (v.params[2] < 1 || v.params[2] != std::floor(v.params[2])) bad("the number of points N must be a positive integer");
+        if (v.how == How::Log && !(v.params[0] > 0 && v.params[1] > 0)) bad("LOG needs positive FROM and TO");
+        break;
+    case How::Uniform:
+        if (need(2, "LOWER and UPPER") && !(v.params[0] < v.params[1])) bad("UNIFORM needs LOWER < UPPER");
+        break;
+    case How::Normal:
+    case How::LogNormal:
+        if (need(2, "MEAN and SIGMA (of the logarithm for LOGNORM)") && !(v.params[1] > 0)) bad("SIGMA must be positive");
+        break;
+    case How::TNormal:
+        if (!need(4, "MEAN, SIGMA, LOWER and UPPER")) break;
+        if (!(v.params[1] > 0) || !(v.params[2] < v.params[3])) bad("TNORMAL needs SIGMA > 0 and LOWER < UPPER");
+        else if (normalMass(v.params[0], v.params[1], v.params[2], v.params[3]) < 1e-3)
+            bad("TNORMAL: less than 0.1 % of the normal lies between LOWER and UPPER; widen them (draws are resampled, not clamped)");
+        break;
+    case How::Discrete: {
+        if (np == 0 || np % 2) { bad("DISCRETE takes pairs VALUE WEIGHT"); break; }
+        std::vector<double> values;
+        double total = 0;
+        for (size_t i = 0; i < np; i += 2) {
+            values.push_back(v.params[i]);
+            v.weights.push_back(v.params[i + 1]);
+            if (v.params[i + 1] < 0) bad("DISCRETE weights must not be negative");
+            total += v.params[i + 1];
+        }
+        if (!(total > 0)) bad("DISCRETE weights must have a positive sum");
+        v.params = values;
+        break;
+    }
+    }
+    const bool listed = v.how == How::List || v.how == How::Discrete;
+    if (v.integer && !listed) bad("an integer field takes LIST or DISCRETE values only");
+    if (v.integer)
+        for (double x : v.params)
+            if (x != std::floor(x)) bad(fmt::format("{} is not an integer, and the field is an integer field", formatReal(x)));
+}
+
+void Parser::varyCard(const Card& card) {
+    static const std::map<std::string, How> hows = {
+        {"LIST", How::List}, {"LIN", How::Lin}, {"LOG", How::Log}, {"UNIFORM", How::Uniform},
+        {"NORMAL", How::Normal}, {"TNORMAL", How::TNormal}, {"LOGNORM", How::LogNormal}, {"DISCRETE", How::Discrete}};
+    Variable v;
+    v.loc = card.loc;
+    v.name = upper(card.fields[0].text);
+    if (v.name.empty()) {
+        diags_.error(card.fields[0].loc, "VARY field NAME: a variable name is required (it heads its manifest column)");
+        return;
+    }
+    for (const Variable& o : c_.vars)
+        if (o.name == v.name) {
+            diags_.error(card.fields[0].loc, fmt::format("VARY {}: the name is used twice; each variable needs its own", v.name));
+            return;
+        }
+    const auto how = hows.find(upper(card.fields[4].text));
+    if (how == hows.end()) {
+        diags_.error(card.fields[4].loc, fmt::format("VARY field HOW: expected LIST, LIN, LOG, UNIFORM, NORMAL, TNORMAL, LOGNORM or DISCRETE, got \"{}\"", card.fields[4].text));
+        return;
+    }
+    v.how = how->second;
+    if (!findTarget(card, v)) return;
+    for (const Variable& o : c_.vars)
+        if (o.card == v.card && o.field == v.field) {
+            diags_.error(card.fields[3].loc, fmt::format("VARY {}: that field is already varied by {}", v.name, o.name));
+            return;
+        }
+    int last = static_cast<int>(card.fields.size()) - 1;
+    while (last >= 5 && card.fields[last].text.empty()) --last;
+    for (int i = 5; i <= last; ++i) {
+        double x = 0;
+        if (!number(card, i, std::to_string(i + 1).c_str(), x)) return;
+        v.params.push_back(x);
+    }
+    const int before = diags_.errorCount();
+    checkParams(card, v);
+    if (diags_.errorCount() == before) c_.vars.push_back(v);
+}
+
+void Parser::correlCard(const Card& card) {
+    Correl k{-1, -1, 0, card.loc};
+    for (int f = 0; f < 2; ++f) {
+        const std::string name = upper(card.fields[f].text);
+        int* slot = f ? &k.b : &k.a;
+        for (int i = 0; i < static_cast<int>(c_.vars.size()); ++i)
+            if (c_.vars[i].name == name) *slot = i;
+        if (*slot < 0 || (c_.vars[*slot].how != How::Normal && c_.vars[*slot].how != How::LogNormal)) {
+            diags_.error(card.fields[f].loc, fmt::format("CORREL: \"{}\" is not a NORMAL or LOGNORM variable declared above", card.fields[f].text));
+            return;
+        }
+    }
+    if (k.a == k.b) {
+        diags_.error(card.fields[1].loc, "CORREL: a variable with itself; name two different variables");
+        return;
+    }
+    if (!number(card, 2, "RHO", k.rho)) return;
+    if (!(k.rho > -1 && k.rho < 1)) {
+        diags_.error(card.fields[2].loc, "CORREL field RHO: a correlation must lie strictly between -1 and 1");
+        return;
+    }
+    correls_.push_back(k);
+}
+
+void Parser::buildCorrelation() {
+    for (int i = 0; i < static_cast<int>(c_.vars.size()); ++i)
+        if (c_.vars[i].how == How::Normal || c_.vars[i].how == How::LogNormal) c_.normals.push_back(i);
+    const int n = static_cast<int>(c_.normals.size());
+    std::vector<double> r(static_cast<size_t>(n) * n, 0.0);
+    for (int i = 0; i < n; ++i) r[i * n + i] = 1.0;
+    auto pos = [&](int var) {
+        for (int i = 0; i < n; ++i)
+            if (c_.normals[i] == var) return i;
+        return -1;
+    };
+    for (const Correl& k : correls_) {
+        const int a = pos(k.a), b = pos(k.b);
+        r[a * n + b] = r[b * n + a] = k.rho;
+    }
+    if (!choleskyLower(r, n, c_.cholesky) && !correls_.empty())
+        diags_.error(correls_.back().loc, "CORREL: the correlations together are not positive definite (no joint normal has them); reduce them");
+}
+
+void Parser::run() {
+    const Deck& deck = *c_.deck;
+    c_.campaignCard.assign(deck.cards.size(), 0);
+    for (size_t i = 0; i < deck.cards.size(); ++i) c_.campaignCard[i] = isCampaignCard(deck.cards[i].name);
+    for (size_t i = 0; i < deck.cards.size(); ++i) {
+        const Card& card = deck.cards[i];
+        if (!c_.campaignCard[i] || card.bad) continue;
+        if (card.name == "CAMPAIGN") campaignCard(card);
+        else if (card.name == "VARY") varyCard(card);
+        else correlCard(card);
+    }
+    if (!seen_) diags_.error({c_.path, 0, 0}, "no CAMPAIGN card: a campaign file needs one (CAMPAIGN SEED RUNS)");
+    if (c_.vars.empty() && seen_) diags_.error({c_.path, 0, 0}, "no VARY card: a campaign varies at least one field");
+    buildCorrelation();
+    long long runs = 1;
+    for (const Variable& v : c_.vars)
+        if (v.grid()) runs *= v.points();
+    runs *= c_.repeats;
+    if (runs > kMaxRuns) diags_.error({c_.path, 0, 0}, fmt::format("the campaign has {} runs, more than {}; split it", runs, kMaxRuns));
+}
+
+// Text of `x` for a 12-column field: shortest round-trip form when it fits,
+// else the most significant digits that fit.
+std::string fieldText(double x, bool integer) {
+    if (integer) return fmt::format("{}", static_cast<long long>(std::llround(x)));
+    std::string s = formatReal(x);
+    for (int digits = 10; s.size() > static_cast<size_t>(kFieldWidth) && digits > 1; --digits)
+        s = fmt::format("{:.{}g}", x, digits);
+    return s;
+}
+
+std::string rtrimmed(std::string s) {
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+}
+
+// Puts `value` into field slot `slot` (0-5) of one deck line.
+std::string rewriteField(const Line& line, int slot, const std::string& value) {
+    std::string text = rtrimmed(line.text);
+    if (!line.freeField) {
+        const size_t from = static_cast<size_t>(kNameWidth + slot * kFieldWidth);
+        if (text.size() < from + kFieldWidth) text.resize(from + kFieldWidth, ' ');
+        text.replace(from, kFieldWidth, fmt::format("{:<12}", value));
+        return rtrimmed(text);
+    }
+    // free field: the slot-th comma-separated piece after the name or '+'
+    std::vector<std::string> pieces;
+    size_t pos = 0;
+    while (true) {
+        const size_t comma = text.find(',', pos);
+        pieces.push_back(text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+        if (comma == std::string::npos) break;
+        pos = comma + 1;
+    }
+    while (static_cast<int>(pieces.size()) < slot + 2) pieces.push_back("");
+    pieces[slot + 1] = value;
+    std::string out = pieces[0];
+    for (size_t i = 1; i < pieces.size(); ++i) out += "," + pieces[i];
+    return out;
+}
+
+// USERLIB "ID path symbol": a relative path made absolute, as the run deck lives elsewhere.
+std::string absoluteUserlib(const Card& card, const std::string& file) {
+    const size_t b = card.text.find_first_not_of(' ', card.text.find(' '));
+    if (card.text.find(' ') == std::string::npos || b == std::string::npos) return "USERLIB " + card.text;
+    const size_t e = card.text.find(' ', b);
+    const std::string path = card.text.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    if (fs::path(path).is_absolute()) return "USERLIB " + card.text;
+    std::error_code ec;
+    const std::string abs = fs::absolute(fs::path(file).parent_path() / path, ec).lexically_normal().string();
+    return "USERLIB " + card.text.substr(0, b) + abs + (e == std::string::npos ? "" : card.text.substr(e));
+}
+
+void emitFile(const Campaign& c, int fileIndex, const std::vector<std::string>& values, std::string& out) {
+    const Deck& deck = *c.deck;
+    const DeckFile& file = deck.files[fileIndex];
+    for (const Line& line : file.lines) {
+        if (line.kind != LineKind::Card && line.kind != LineKind::Continuation) {
+            out += line.text + "\n";
+            continue;
+        }
+        const Card& card = deck.cards[line.card];
+        if (c.campaignCard[line.card]) continue;
+        if (card.name == "INCLUDE" && card.included >= 0) {
+            out += "$ ---- INCLUDE " + card.text + " (inlined by treetops campaign) ----\n";
+            emitFile(c, card.included, values, out);
+            out += "$ ---- end of " + card.text + " ----\n";
+            continue;
+        }
+        if (card.name == "USERLIB" && line.kind == LineKind::Card) {
+            out += absoluteUserlib(card, file.path) + "\n";
+            continue;
+        }
+        std::string text = line.text;
+        bool changed = false;
+        for (size_t v = 0; v < c.vars.size(); ++v) {
+            const Variable& var = c.vars[v];
+            if (var.card != line.card || var.field / kFieldsPerLine != line.part) continue;
+            Line edited = line;
+            edited.text = text;
+            text = rewriteField(edited, var.field % kFieldsPerLine, values[v]);
+            changed = true;
+        }
+        out += (changed ? text : line.text) + "\n";
+    }
+}
+
+}  // namespace
+
+int Variable::points() const {
+    if (how == How::List) return static_cast<int>(params.size());
+    if (how == How::Lin || how == How::Log) return static_cast<int>(params[2]);
+    return 1;
+}
+
+int Campaign::gridCount() const {
+    int n = 1;
+    for (const Variable& v : vars)
+        if (v.grid()) n *= v.points();
+    return n;
+}
+
+Campaign readCampaign(const std::string& path, Diagnostics& diags) {
+    Campaign c;
+    c.path = path;
+    c.deck = readDeck(path, diags);
+    Parser(c, diags).run();
+    return c;
+}
+
+std::vector<std::string> runValues(const Campaign& c, int run) {
+    // grid point run / repeats; the last grid variable varies fastest
+    int point = run / c.repeats;
+    std::vector<double> x(c.vars.size(), 0.0);
+    for (int i = static_cast<int>(c.vars.size()) - 1; i >= 0; --i) {
+        const Variable& v = c.vars[i];
+        if (!v.grid()) continue;
+        const int n = v.points(), k = point % n;
+        point /= n;
+        const double f = n > 1 ? static_cast<double>(k) / (n - 1) : 0.0;
+        if (v.how == How::List) x[i] = v.params[k];
+        else if (v.how == How::Lin) x[i] = v.params[0] + f * (v.params[1] - v.params[0]);
+        else x[i] = v.params[0] * std::pow(v.params[1] / v.params[0], f);
+    }
+    const std::uint64_t r = static_cast<std::uint64_t>(run);
+    // correlated standard normals: L times independent ones drawn by name
+    const int nn = static_cast<int>(c.normals.size());
+    std::vector<double> z(nn), zc(nn, 0.0);
+    for (int i = 0; i < nn; ++i) z[i] = standardNormal(c.seed, r, c.vars[c.normals[i]].name);
+    for (int i = 0; i < nn; ++i)
+        for (int j = 0; j <= i; ++j) zc[i] += c.cholesky[i * nn + j] * z[j];
+    for (int i = 0; i < nn; ++i) {
+        const Variable& v = c.vars[c.normals[i]];
+        const double g = v.params[0] + v.params[1] * zc[i];
+        x[c.normals[i]] = v.how == How::LogNormal ? std::exp(g) : g;
+    }
+    for (size_t i = 0; i < c.vars.size(); ++i) {
+        const Variable& v = c.vars[i];
+        if (v.how == How::Uniform) x[i] = v.params[0] + (v.params[1] - v.params[0]) * uniform01(c.seed, r, v.name);
+        else if (v.how == How::TNormal) x[i] = truncatedNormal(c.seed, r, v.name, v.params[0], v.params[1], v.params[2], v.params[3]);
+        else if (v.how == How::Discrete) x[i] = v.params[discreteIndex(uniform01(c.seed, r, v.name), v.weights)];
+    }
+    std::vector<std::string> text;
+    for (size_t i = 0; i < c.vars.size(); ++i) text.push_back(fieldText(x[i], c.vars[i].integer));
+    return text;
+}
+
+std::string runDeckText(const Campaign& c, const std::vector<std::string>& values) {
+    std::string out;
+    if (!c.deck->files.empty()) emitFile(c, 0, values, out);
+    return out;
+}
+
+std::string hashText(const std::string& text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ULL;
+    return fmt::format("{:016x}", h);
+}
+
+std::string runDir(const std::string& dir, int run) { return fmt::format("{}/runs/{:05d}", dir, run); }
+
+void checkDeckFile(const std::string& path, Diagnostics& diags) {
+    DeckPtr deck = readDeck(path, diags);
+    ModelSpec spec = buildSpec(*deck, diags);
+    validateBuilt(spec, diags);
+    Model model;
+    if (!diags.hasErrors()) model = buildModel(spec, diags);
+    if (!diags.hasErrors()) checkController(spec, model, diags);
+}
+
+bool generate(const Campaign& c, const std::string& dir, Diagnostics& diags) {
+    std::error_code ec;
+    std::string manifest = "RUN";
+    for (const Variable& v : c.vars) manifest += "," + v.name;
+    manifest += ",DECK_HASH\n";
+    for (int run = 0; run < c.runCount(); ++run) {
+        const std::vector<std::string> values = runValues(c, run);
+        const std::string text = runDeckText(c, values);
+        const std::string folder = runDir(dir, run), deckPath = folder + "/deck.dat";
+        std::string old;
+        if (!readFile(deckPath, old) || old != text) {
+            fs::remove_all(folder + "/out", ec);   // results of another deck are stale
+            fs::remove(folder + "/infra.txt", ec);
+            fs::create_directories(folder, ec);
+            if (const std::string err = writeFileAtomic(deckPath, text); !err.empty()) {
+                diags.error({deckPath, 0, 0}, "cannot write the run deck: " + err);
+                return false;
+            }
+        }
+        Diagnostics check;
+        checkDeckFile(deckPath, check);
+        if (check.hasErrors()) {
+            diags.merge(check);
+            diags.note(c.deck->cards.empty() ? SourceLoc{c.path, 0, 0} : c.vars.front().loc,
+                       fmt::format("run {} of the campaign fails the deck checks with these values; narrow the VARY ranges", run));
+            return false;
+        }
+        manifest += std::to_string(run);
+        for (const std::string& v : values) manifest += "," + v;
+        manifest += "," + hashText(text) + "\n";
+    }
+    if (const std::string err = writeFileAtomic(dir + "/manifest.csv", manifest); !err.empty()) {
+        diags.error({dir + "/manifest.csv", 0, 0}, "cannot write the manifest: " + err);
+        return false;
+    }
+    return true;
+}
+
+}  // namespace tt::campaign
