@@ -36,7 +36,7 @@ COREA     := $(BUILD)/libtreeset.a
 PROGRAMS  := $(BUILD)/treetops $(BUILD)/treeplot $(BUILD)/treeset $(BUILD)/treeflx
 USERLIBS  := $(patsubst data/userctl/%.c,data/userctl/%.so,$(USERLIB_SRC))
 
-.PHONY: all deps run test unit bench soak fuzz check-asan install manual clean
+.PHONY: all deps run test test-engines unit bench bench-campaign soak fuzz check-asan install manual clean
 all: $(PROGRAMS) $(BUILD)/unit_tests $(USERLIBS)
 
 deps:
@@ -79,9 +79,18 @@ test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all
 	@bash tests/run.sh
 
+# campaign executors against real engines: sshd and a one-node Slurm cluster (manual/campaigns.md)
+test-engines: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	@bash tests/engines/run.sh
+
 bench: deps
 	@$(MAKE) --no-print-directory $(BUILD)/bench
 	@$(BUILD)/bench
+
+bench-campaign: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	@bash bench/campaign.sh
 
 soak: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all

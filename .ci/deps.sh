@@ -2,7 +2,8 @@
 # Installs the Debian packages Treetops needs when some are missing (as root),
 # or prints the one apt-get line to run (otherwise).
 set -u
-need=(g++ make pkg-config libeigen3-dev libgsl-dev libfmt-dev libncurses-dev doctest-dev tmux gnuplot-nox)
+need=(g++ make pkg-config libeigen3-dev libgsl-dev libfmt-dev libncurses-dev doctest-dev tmux gnuplot-nox
+      parallel openssh-server openssh-client slurm-wlm munge)   # the last line: campaign executors (make test-engines)
 missing=()
 for p in "${need[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

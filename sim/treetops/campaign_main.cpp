@@ -1,5 +1,7 @@
 // treetops campaign: the subcommands of manual/campaigns.md. Exit 0 success,
 // 1 a case or an executor failed, 2 a bad campaign or usage.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -20,8 +22,8 @@ namespace {
 
 const char* kUsage =
     "usage: treetops campaign generate CAMPAIGN [-o DIR]   write DIR/runs/NNNNN/deck.dat and DIR/manifest.csv\n"
-    "       treetops campaign run DIR --case N [--timeout S] [--quiet]   run one case into DIR/runs/NNNNN/out\n"
-    "       treetops campaign run DIR --jobs K [--retries R] [--timeout S] [--sshlogin L]... [--sshloginfile F]\n"
+    "       treetops campaign run DIR --case N... [--timeout S] [--quiet]   run cases into DIR/runs/NNNNN/out\n"
+    "       treetops campaign run DIR --jobs K [--retries R] [--timeout S] [--batch B] [--sshlogin L]... [--sshloginfile F]\n"
     "                                                      every failed or missing case through GNU parallel\n"
     "       treetops campaign status DIR                   done / failed / missing cases\n"
     "       treetops campaign slurm DIR [--partition P] [--time T] [--max-parallel K] [--submit]\n"
@@ -126,23 +128,28 @@ int statusMain(const std::vector<std::string>& args) {
     return 0;
 }
 
-int runOne(const std::string& dir, int run, double timeout, bool quiet) {
+int runCases(const std::string& dir, const std::vector<int>& cases, double timeout, bool quiet) {
     const int runs = requireManifest(dir);
     if (runs < 0) return 2;
-    if (run < 0 || run >= runs) {
-        std::cerr << fmt::format("treetops campaign: error: --case {}: {} has runs 0 to {}\n", run, dir, runs - 1);
-        return 2;
+    for (int run : cases)
+        if (run < 0 || run >= runs) {
+            std::cerr << fmt::format("treetops campaign: error: --case {}: {} has runs 0 to {}\n", run, dir, runs - 1);
+            return 2;
+        }
+    bool infra = false;
+    for (int run : cases) {
+        bool done = false;
+        const CaseStatus s = runCase(dir, run, selfDir() + "/treetops", timeout, done);
+        infra = infra || s.state == CaseState::Infra;
+        if (!quiet || s.state != CaseState::Ok)
+            std::cerr << fmt::format("treetops campaign: run {}: {}{}{}\n", run, done ? "already complete: " : "",
+                                     stateName(s.state), s.why.empty() ? "" : ": " + s.why);
     }
-    bool done = false;
-    const CaseStatus s = runCase(dir, run, selfDir() + "/treetops", timeout, done);
-    if (!quiet || s.state != CaseState::Ok)
-        std::cerr << fmt::format("treetops campaign: run {}: {}{}{}\n", run, done ? "already complete: " : "",
-                             stateName(s.state), s.why.empty() ? "" : ": " + s.why);
-    return s.state == CaseState::Infra ? 1 : 0;
+    return infra ? 1 : 0;
 }
 
 // Every case not yet complete, through GNU parallel, which calls `run --case`.
-int runParallel(const std::string& dir, const std::vector<std::string>& parallelOptions, double timeout) {
+int runParallel(const std::string& dir, const std::vector<std::string>& parallelOptions, double timeout, int batch) {
     const int runs = requireManifest(dir);
     if (runs < 0) return 2;
     std::string list;
@@ -155,6 +162,8 @@ int runParallel(const std::string& dir, const std::vector<std::string>& parallel
     std::vector<std::string> argv = {"parallel", "--will-cite", "--joblog", absDir + "/joblog.txt", "--resume-failed", "-q"};
     argv.insert(argv.end(), parallelOptions.begin(), parallelOptions.end());
     if (::isatty(2)) argv.push_back("--bar");
+    // several cases per job (-X -N) spare GNU parallel's per-job cost on short runs
+    argv.insert(argv.end(), {"-X", "-N", std::to_string(batch)});
     argv.insert(argv.end(), {"-a", absDir + "/cases.txt", selfDir() + "/treetops", "campaign", "run", absDir, "--case", "{}", "--quiet"});
     if (timeout > 0) argv.insert(argv.end(), {"--timeout", fmt::format("{}", timeout)});
     const int rc = spawnAndWait(argv);
@@ -173,8 +182,8 @@ int runParallel(const std::string& dir, const std::vector<std::string>& parallel
 
 int runMain(const std::vector<std::string>& args) {
     std::string dir;
-    int run = -1;
-    double timeout = 0;
+    std::vector<int> cases;
+    double timeout = 0, batch = 0, jobCount = 0;
     std::vector<std::string> popts;
     bool jobs = false, quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -184,15 +193,25 @@ int runMain(const std::vector<std::string>& args) {
             quiet = true;
             continue;
         }
-        if (a == "--case" || a == "--jobs" || a == "--retries" || a == "--timeout" || a == "--sshlogin" || a == "--sshloginfile") {
+        if (a == "--case") {
+            double x = 0;
+            while (i + 1 < args.size() && number(args[i + 1], x) && x >= 0 && x == static_cast<int>(x)) {
+                cases.push_back(static_cast<int>(x));
+                ++i;
+            }
+            if (cases.empty()) return usageError("--case needs a case number");
+            continue;
+        }
+        if (a == "--batch" || a == "--jobs" || a == "--retries" || a == "--timeout" || a == "--sshlogin" || a == "--sshloginfile") {
             if (!hasValue) return usageError(a + " needs a value");
             const std::string v = args[++i];
             double x = 0;
             if (a != "--sshlogin" && a != "--sshloginfile" && (!number(v, x) || x < 0))
                 return usageError(a + " needs a non-negative number, got " + v);
-            if (a == "--case") run = static_cast<int>(x);
-            else if (a == "--timeout") timeout = x;
+            if (a == "--timeout") timeout = x;
+            else if (a == "--batch") batch = x;
             else {
+                if (a == "--jobs") jobCount = x;
                 jobs = jobs || a == "--jobs";
                 popts.insert(popts.end(), {a, v});
             }
@@ -201,10 +220,16 @@ int runMain(const std::vector<std::string>& args) {
         else dir = a;
     }
     if (dir.empty()) return usageError("no campaign folder given");
-    if (run >= 0 && !popts.empty()) return usageError("--case runs one case; --jobs and the ssh options are for the whole campaign");
-    if (run >= 0) return runOne(dir, run, timeout, quiet);
+    if (!cases.empty() && !popts.empty()) return usageError("--case runs given cases; --jobs and the ssh options are for the whole campaign");
+    if (!cases.empty()) return runCases(dir, cases, timeout, quiet);
     if (!jobs) popts.insert(popts.begin(), {"--jobs", "100%"});
-    return runParallel(dir, popts, timeout);
+    if (batch < 1) {
+        // about 20 jobs per job slot, so that the slots stay busy to the end
+        const int runs = std::max(manifestRuns(dir), 1);
+        const double slots = jobCount >= 1 ? jobCount : static_cast<double>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
+        batch = std::max(1.0, std::floor(runs / (20 * slots)));
+    }
+    return runParallel(dir, popts, timeout, static_cast<int>(batch));
 }
 
 // A shell word in single quotes, for the sbatch script only.

@@ -111,7 +111,7 @@ jobs1=$(wc -l < "$T/sp/joblog.txt")
 "$TT" campaign run "$T/sp" --jobs 2 > "$T/sp2.out" 2>&1
 check resume "the resumed campaign exits 0" [ $? -eq 0 ]
 check resume "status: 5 ok, 1 physics failure" grep -q "6 runs: 5 ok, 1 physics failures, 0 infrastructure failures, 0 missing" "$T/sp2.out"
-check resume "the resume ran one job, case 3" [ "$(tail -n +$((jobs1 + 1)) "$T/sp/joblog.txt" | awk -F'\t' '{ print $NF }' | sed 's/.*--case \([0-9]*\).*/\1/')" = 3 ]
+check resume "the resume ran one job, case 3 (6 cases: one case per job)" [ "$(tail -n +$((jobs1 + 1)) "$T/sp/joblog.txt" | awk -F'\t' '{ print $NF }' | sed 's/.*--case \([0-9]*\).*/\1/')" = 3 ]
 after=$(for r in 0 1 2 4 5; do stat -c %i "$T/sp/runs/0000$r/out"; done)
 check resume "the other case folders (the physics failure too) are untouched" [ "$before" = "$after" ]
 "$TT" campaign run "$T/sp" --case 2 > "$T/again.out" 2>&1
