@@ -31,7 +31,7 @@ done
 # sources); in HTML they must point at the rendered pages.
 fix_links() {
     sed -E -e 's/(href="[^":#]*)\.md(["#])/\1.html\2/g' \
-           -e 's/(href="man\/[a-z]+\.1)"/\1.html"/g' \
+           -e 's/(href="man\/[a-z-]+\.1)"/\1.html"/g' \
            -e 's/href="\.\.\/README\.html/href="README.html/g'
 }
 
