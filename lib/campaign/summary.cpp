@@ -183,6 +183,13 @@ std::string writeSummaryCsv(const Options& o, const Manifest& m, const std::vect
     return writeFileAtomic(o.dir + "/summary.csv", text);
 }
 
+// Runs treeplot; says what it drew or that it failed.
+void treeplotInto(const std::string& treeplot, std::vector<std::string> args, const std::string& png) {
+    args.insert(args.begin(), treeplot);
+    if (spawnAndWait(args) == 0) std::cerr << "treetops campaign: plotted " << png << "\n";
+    else std::cerr << "treetops campaign: warning: treeplot could not draw " << png << "\n";
+}
+
 // Every run's history of one output in one .csv (TIME and RUNnnnnn columns), drawn by treeplot.
 void plotOverlay(const Options& o, const std::string& output, const std::vector<Series>& series, const std::string& treeplot) {
     std::vector<const Series*> used;
@@ -207,11 +214,69 @@ void plotOverlay(const Options& o, const std::string& output, const std::vector<
     }
     const std::string csv = o.dir + "/plots/" + output + ".csv", png = o.dir + "/plots/" + output + ".png";
     writeFileAtomic(csv, text);
-    std::vector<std::string> argv = {treeplot, csv};
-    for (int r : runs) argv.push_back(fmt::format("RUN{:05d}", r));
-    argv.insert(argv.end(), {"-o", png, "--title", output + ", every run"});
-    if (spawnAndWait(argv) == 0) std::cerr << "treetops campaign: plotted " << png << "\n";
-    else std::cerr << "treetops campaign: warning: treeplot could not plot " << csv << "\n";
+    treeplotInto(treeplot, {csv, "ALL", "-o", png, "--overlay", "--ylabel", output, "--title", output + ", every run"}, png);
+}
+
+// A step outline of the histogram of `values` (Sturges' number of bins).
+void plotHistogram(const Options& o, const std::string& name, const std::vector<double>& values, const std::string& treeplot) {
+    if (values.empty()) return;
+    const int bins = static_cast<int>(std::ceil(std::log2(static_cast<double>(values.size())))) + 1;
+    double lo = *std::min_element(values.begin(), values.end()), hi = *std::max_element(values.begin(), values.end());
+    if (hi == lo) {
+        const double pad = lo == 0 ? 0.5 : 0.5 * std::abs(lo);
+        lo -= pad;
+        hi += pad;
+    }
+    std::vector<int> count(bins, 0);
+    for (double v : values) ++count[std::min(bins - 1, static_cast<int>((v - lo) / (hi - lo) * bins))];
+    std::string text = "TIME,RUNS\n" + num(lo) + ",0\n";
+    for (int b = 0; b < bins; ++b) {
+        const double left = lo + (hi - lo) * b / bins, right = lo + (hi - lo) * (b + 1) / bins;
+        text += fmt::format("{},{}\n{},{}\n", num(left), count[b], num(right), count[b]);
+    }
+    text += num(hi) + ",0\n";
+    const std::string base = o.dir + "/plots/" + name + ".hist";
+    writeFileAtomic(base + ".csv", text);
+    treeplotInto(treeplot, {base + ".csv", "RUNS", "-o", base + ".png", "--xlabel", name, "--ylabel", "runs",
+                            "--title", fmt::format("{}: histogram of {} ok runs", name, values.size())}, base + ".png");
+}
+
+// One input against one metric, a point per ok run.
+void plotScatter(const Options& o, const std::string& input, const std::string& metric,
+                 std::vector<std::pair<double, double>> points, const std::string& treeplot) {
+    if (points.empty()) return;
+    std::sort(points.begin(), points.end());
+    std::string text = "TIME," + metric + "\n";
+    for (const auto& [x, y] : points) text += num(x) + "," + num(y) + "\n";
+    const std::string base = o.dir + "/plots/" + metric + ".vs." + input;
+    writeFileAtomic(base + ".csv", text);
+    treeplotInto(treeplot, {base + ".csv", metric, "-o", base + ".png", "--points", "--xlabel", input, "--ylabel", metric,
+                            "--title", metric + " against " + input}, base + ".png");
+}
+
+void plotAll(const Options& o, const Manifest& m, const std::vector<RunRow>& rows, const std::vector<Series>& series) {
+    std::error_code ec;
+    fs::create_directories(o.dir + "/plots", ec);
+    const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+    const std::string treeplot = ec ? "treeplot" : (self.parent_path() / "treeplot").string();
+    for (const std::string& out : o.outputs) plotOverlay(o, out, series, treeplot);
+    for (const Requirement& r : o.reqs) {
+        const int col = metricColumn(o, r.output, r.metric);
+        const std::string name = r.output + "." + metricName(r.metric);
+        std::vector<double> values;
+        for (const RunRow& row : rows)
+            if (row.status.state == CaseState::Ok) values.push_back(row.metrics[col]);
+        plotHistogram(o, name, values, treeplot);
+        for (size_t v = 0; v < m.vars.size(); ++v) {
+            std::vector<std::pair<double, double>> points;
+            for (size_t i = 0; i < rows.size(); ++i) {
+                double x = 0;
+                if (rows[i].status.state == CaseState::Ok && parseReal(m.values[i][v], x) == RealStatus::Ok)
+                    points.push_back({x, rows[i].metrics[col]});
+            }
+            plotScatter(o, m.vars[v], name, points, treeplot);
+        }
+    }
 }
 
 }  // namespace
@@ -322,13 +387,7 @@ int summaryMain(const std::vector<std::string>& args) {
                              counts[1], counts[2], counts[3], counts[0]);
     printStatistics(o, rows);
     for (const Requirement& r : o.reqs) printRequirement(o, r, rows);
-    if (o.plot) {
-        std::error_code ec;
-        fs::create_directories(o.dir + "/plots", ec);
-        const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-        const std::string treeplot = ec ? "treeplot" : (self.parent_path() / "treeplot").string();
-        for (const std::string& out : o.outputs) plotOverlay(o, out, series, treeplot);
-    }
+    if (o.plot) plotAll(o, m, rows, series);
     std::cerr << "treetops campaign: wrote " << o.dir << "/summary.csv\n";
     return counts[0] + counts[3] > 0 ? 1 : 0;
 }

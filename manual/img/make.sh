@@ -69,3 +69,11 @@ picture spinup_beam S1 H1.U1
 "$BIN/treetops" data/spinup_beam_conventional.dat -o "$T/conv" 2> /dev/null || true
 "$BIN/treeplot" "$T/conv.csv" S1 H1.U1 -o "$T/conv.png" > /dev/null 2>&1
 shrink "$T/conv.png" "$IMG/spinup_beam_conventional.png"
+
+# Campaigns (manual/campaigns.md): the Monte Carlo's overlay of S4 and its
+# scatter of S4.MAX against IXX, from treetops campaign summary --plot.
+"$BIN/treetops" campaign generate data/campaigns/attitude_monte_carlo.dat -o "$T/mc" 2> /dev/null
+"$BIN/treetops" campaign run "$T/mc" > /dev/null 2>&1
+"$BIN/treetops" campaign summary "$T/mc" --output S4 --require "S4.MAX<0.08" --plot > /dev/null 2>&1
+shrink "$T/mc/plots/S4.png" "$IMG/campaign_s4_overlay.png"
+shrink "$T/mc/plots/S4.MAX.vs.IXX.png" "$IMG/campaign_s4max_vs_ixx.png"

@@ -118,8 +118,8 @@ std::string legendEntry(const Table& t, int col, char sym) {
     return s;
 }
 
-std::string timeAxis(const Range& tr) {
-    std::string line = fmt::format("{:>{}} ", "TIME [s]", kLabel);
+std::string timeAxis(const Range& tr, const std::string& label) {
+    std::string line = fmt::format("{:>{}} ", label, kLabel);
     line.resize(kWidth, ' ');
     const double span = tr.hi - tr.lo;
     const std::string a = axisNumber(tr.lo, span), m = axisNumber(0.5 * (tr.lo + tr.hi), span),
@@ -161,7 +161,7 @@ void drawPanel(const Plot& plot, size_t index, std::ostream& os) {
         os << fmt::format("{:>{}}|{}|\n", label, kLabel, g.cells[r]);
     }
     os << std::string(kLabel, ' ') << '+' << std::string(kPlotW, '-') << "+\n";
-    os << timeAxis(tr) << '\n';
+    os << timeAxis(tr, plot.xlabel) << '\n';
     for (size_t i = 0; i < p.columns.size(); ++i)
         os << legendEntry(t, p.columns[i], kSymbols[i % (sizeof kSymbols - 1)]) << '\n';
 }

@@ -99,14 +99,16 @@ std::string scriptText(const Plot& plot, const std::string& data, const std::str
     // one row (a run that failed after T0) still gets a time axis and a visible point
     const double t0 = t.columns[0].front(), t1 = t.columns[0].back();
     s += t1 > t0 ? fmt::format("set xrange [{}:{}]\n", t0, t1) : fmt::format("set xrange [{}:{}]\n", t0 - 0.5, t0 + 0.5);
-    const char* style = t.rows() > 1 ? "lines lw 1.5" : "linespoints pt 7";
+    const char* style = plot.points ? "points pt 7 ps 0.8" : t.rows() > 1 ? "lines lw 1.5" : "linespoints pt 7";
     s += fmt::format("set multiplot layout {},1 title {} margins 0.1,0.97,{:.6f},{:.6f} spacing 0,{:.6f}\n", n,
                      quoted(title), frac(bottom), 1 - frac(top), frac(gap));
     int col = 2;
     for (int i = 0; i < n; ++i) {
         const Panel& p = plot.panels[i];
         s += "set ylabel " + quoted(axisLabel(p)) + "\n";
-        s += i == n - 1 ? "set xlabel \"TIME [s]\"\n" : "unset xlabel\n";
+        s += i == n - 1 ? "set xlabel " + quoted(plot.xlabel) + "\n" : "unset xlabel\n";
+        // an overlay of many runs: a legend of them all would hide the curves
+        s += p.columns.size() > kCurvesPerPanel ? "unset key\n" : "set key right top opaque box\n";
         // a flat curve gets a range of its own instead of one with equal tick labels
         const YRange yr = panelRange(t, p);
         s += yr.flat ? fmt::format("set yrange [{}:{}]\n", yr.lo, yr.hi) : std::string("set autoscale y\n");

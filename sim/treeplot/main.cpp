@@ -15,14 +15,15 @@ namespace {
 
 const char* kUsage =
     "usage: treeplot CSV NAME... [-o FILE.png|FILE.svg|FILE.txt] [--title T] [--ascii]\n"
+    "                [--overlay] [--points] [--xlabel X] [--ylabel Y]\n"
     "       treeplot --help | --version\n"
     "NAME is an output name of the .csv header (case-insensitive); ALL plots every column.\n"
     "Without -o, or with --ascii, the plot is drawn on the terminal.\n";
 
 struct Options {
-    std::string csv, out, title;
+    std::string csv, out, title, xlabel, ylabel;
     std::vector<std::string> names;
-    bool ascii = false, help = false, version = false;
+    bool ascii = false, help = false, version = false, overlay = false, points = false;
 };
 
 int usageError(const std::string& what) {
@@ -39,11 +40,13 @@ std::string parseArgs(int argc, char** argv, Options& o) {
     bool optionsDone = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        const bool takesValue = a == "-o" || a == "--title";
+        const bool takesValue = a == "-o" || a == "--title" || a == "--xlabel" || a == "--ylabel";
         if (!optionsDone && takesValue) {
             if (i + 1 >= argc) return fmt::format("option {} needs a value", a);
-            (a == "-o" ? o.out : o.title) = argv[++i];
+            (a == "-o" ? o.out : a == "--title" ? o.title : a == "--xlabel" ? o.xlabel : o.ylabel) = argv[++i];
         } else if (!optionsDone && a == "--ascii") o.ascii = true;
+        else if (!optionsDone && a == "--overlay") o.overlay = true;
+        else if (!optionsDone && a == "--points") o.points = true;
         else if (!optionsDone && (a == "-h" || a == "--help")) o.help = true;
         else if (!optionsDone && a == "--version") o.version = true;
         else if (!optionsDone && a == "--") optionsDone = true;
@@ -104,7 +107,16 @@ tp::Plot makePlot(const tp::Table& t, const Options& o, const std::vector<int>& 
     const std::string listing = stem(o.csv) + ".out";
     tp::Plot p;
     p.table = &t;
-    p.panels = tp::makePanels(t, cols, tp::readHingeRotations(listing), tp::kCurvesPerPanel);
+    const tp::HingeRotations hinges = tp::readHingeRotations(listing);
+    if (o.overlay) {
+        // every curve in one panel, labelled as the first one's kind
+        const tp::Quantity q = tp::classify(t.names[cols.front()], hinges);
+        p.panels = {tp::Panel{q.group, q.unit, cols}};
+    } else p.panels = tp::makePanels(t, cols, hinges, tp::kCurvesPerPanel);
+    if (!o.ylabel.empty())
+        for (tp::Panel& panel : p.panels) panel = tp::Panel{o.ylabel, "", panel.columns};
+    if (!o.xlabel.empty()) p.xlabel = o.xlabel;
+    p.points = o.points;
     p.title = o.title;
     if (p.title.empty()) p.title = runTitle(listing);
     if (p.title.empty()) p.title = o.csv;

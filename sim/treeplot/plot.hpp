@@ -14,6 +14,8 @@ struct Plot {
     std::vector<Panel> panels;
     std::string title;  // --title, or the run title, or the file name
     std::string note;   // "run incomplete: t=…: cause", or ""
+    std::string xlabel = "TIME [s]";   // --xlabel: a campaign plot's first column is no time
+    bool points = false;               // --points: marks without lines (a scatter plot)
 };
 
 // Curves per panel: six keeps an ASCII panel's legend within 24 lines.

@@ -74,6 +74,32 @@ met=$(for r in $(seq 0 49); do
       done | awk '{ s += $1 } END { print s }')
 check mc "the requirement counts $met of 50 runs met" grep -q "met in $met of 50 complete runs" "$T/req.out"
 
+# ---------------------------------------------------------------- plots
+# a gnuplot on PATH that keeps a copy of each script treeplot gives it
+if GNUPLOT=$(command -v gnuplot); then
+    mkdir -p "$T/bin" "$T/scripts"
+    printf '#!/bin/sh\ncp "$1" "%s/scripts/$(basename "$1").$$"\nexec "%s" "$@"\n' "$T" "$GNUPLOT" > "$T/bin/gnuplot"
+    chmod +x "$T/bin/gnuplot"
+    PATH="$T/bin:$PATH" "$TT" campaign summary "$T/mc" --output H1.Q1 --require "H1.Q1.MAX<0.45" --plot > /dev/null 2> "$T/plot.err"
+    for f in H1.Q1.png H1.Q1.MAX.hist.png H1.Q1.MAX.vs.MASS.png H1.Q1.MAX.vs.Q0.png; do
+        check plots "--plot drew plots/$f" [ -s "$T/mc/plots/$f" ]
+    done
+    check plots "the overlay has the 50 runs in one panel, without a legend of them" \
+        [ "$(head -1 "$T/mc/plots/H1.Q1.csv" | tr ',' '\n' | grep -c '^RUN')" -eq 50 -a "$(cat "$T"/scripts/* | grep -c '^unset key')" -ge 1 ]
+    check plots "the histogram's counts add up to 50 runs" \
+        [ "$(awk -F, 'NR > 2 && NR % 2 == 0 { s += $2 } END { print s }' "$T/mc/plots/H1.Q1.MAX.hist.csv")" -eq 50 ]
+    check plots "the scatter is drawn with points against the input's name" \
+        sh -c "cat '$T'/scripts/* | grep -q 'with points pt 7' && cat '$T'/scripts/* | grep -q 'set xlabel \"Q0\"'"
+    # the scatter's points are the manifest's Q0 and summary.csv's H1.Q1.MAX
+    want=$(awk -F, 'NR > 1 { printf "%.10g %.10g\n", $3, $6 }' "$T/mc/summary.csv" | sort -g)
+    got=$(awk -F, 'NR > 1 { printf "%.10g %.10g\n", $1, $2 }' "$T/mc/plots/H1.Q1.MAX.vs.Q0.csv" | sort -g)
+    check plots "the scatter's points are (Q0, H1.Q1.MAX) of every run" [ "$want" = "$got" ]
+else
+    echo "(gnuplot not installed: the campaign plots are not checked)"
+fi
+"$BIN/treeplot" "$T/mc/runs/00000/out/case.csv" H1.Q1 --xlabel "ANGLE AXIS" --ascii > "$T/ascii.txt" 2>&1
+check plots "treeplot --xlabel labels the text plot's axis" grep -q "ANGLE AXIS" "$T/ascii.txt"
+
 # ---------------------------------------------------------------- resume
 cat > "$T/spring.dat" <<'EOF'
 BODY,1,RIGID,1.0,0,0,0
