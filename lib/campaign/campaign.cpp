@@ -1,6 +1,7 @@
 #include "campaign/campaign.hpp"
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <map>
@@ -479,36 +480,62 @@ void checkDeckFile(const std::string& path, Diagnostics& diags) {
     if (!diags.hasErrors()) checkController(spec, model, diags);
 }
 
+// The errors of a run deck checked under `scratch`, told at the run deck's own path.
+void reportRun(const Campaign& c, const Diagnostics& check, const std::string& scratch, const std::string& deckPath,
+               int run, const std::vector<std::string>& values, Diagnostics& diags) {
+    for (const Diagnostic& d : check.all()) {
+        if (d.severity != Severity::Error) continue;
+        SourceLoc loc = d.loc;
+        if (loc.file == scratch) loc.file = deckPath;
+        diags.error(loc, d.message);
+    }
+    std::string which;
+    for (size_t i = 0; i < c.vars.size(); ++i) which += fmt::format("{}{}={}", i ? ", " : "", c.vars[i].name, values[i]);
+    diags.note(c.vars.front().loc, fmt::format("run {} of the campaign ({}) fails the deck checks; narrow the VARY ranges "
+                                               "(nothing was written)", run, which));
+}
+
 bool generate(const Campaign& c, const std::string& dir, Diagnostics& diags) {
     std::error_code ec;
     std::string manifest = "RUN";
     for (const Variable& v : c.vars) manifest += "," + v.name;
     manifest += ",DECK_HASH\n";
-    for (int run = 0; run < c.runCount(); ++run) {
+    // every run deck is checked in a scratch folder first, so that a failing campaign writes nothing
+    std::string scratchDir = (fs::temp_directory_path(ec) / "tt_campaign.XXXXXX").string();
+    if (!::mkdtemp(scratchDir.data())) {
+        diags.error({c.path, 0, 0}, "cannot make a scratch folder to check the run decks in (is TMPDIR writable?)");
+        return false;
+    }
+    const std::string scratch = scratchDir + "/deck.dat";
+    std::vector<std::string> texts;
+    bool ok = true;
+    for (int run = 0; run < c.runCount() && ok; ++run) {
         const std::vector<std::string> values = runValues(c, run);
-        const std::string text = runDeckText(c, values);
-        const std::string folder = runDir(dir, run), deckPath = folder + "/deck.dat";
-        std::string old;
-        if (!readFile(deckPath, old) || old != text) {
-            fs::remove_all(folder + "/out", ec);   // results of another deck are stale
-            fs::remove(folder + "/infra.txt", ec);
-            fs::create_directories(folder, ec);
-            if (const std::string err = writeFileAtomic(deckPath, text); !err.empty()) {
-                diags.error({deckPath, 0, 0}, "cannot write the run deck: " + err);
-                return false;
-            }
-        }
+        texts.push_back(runDeckText(c, values));
         Diagnostics check;
-        checkDeckFile(deckPath, check);
+        if (const std::string err = writeFileAtomic(scratch, texts.back()); !err.empty()) check.error({scratch, 0, 0}, err);
+        else checkDeckFile(scratch, check);
         if (check.hasErrors()) {
-            diags.merge(check);
-            diags.note(c.deck->cards.empty() ? SourceLoc{c.path, 0, 0} : c.vars.front().loc,
-                       fmt::format("run {} of the campaign fails the deck checks with these values; narrow the VARY ranges", run));
-            return false;
+            reportRun(c, check, scratch, runDir(dir, run) + "/deck.dat", run, values, diags);
+            ok = false;
         }
         manifest += std::to_string(run);
         for (const std::string& v : values) manifest += "," + v;
-        manifest += "," + hashText(text) + "\n";
+        manifest += "," + hashText(texts.back()) + "\n";
+    }
+    fs::remove_all(scratchDir, ec);
+    if (!ok) return false;
+    for (int run = 0; run < c.runCount(); ++run) {
+        const std::string folder = runDir(dir, run), deckPath = folder + "/deck.dat";
+        std::string old;
+        if (readFile(deckPath, old) && old == texts[run]) continue;   // unchanged: its results stay
+        fs::remove_all(folder + "/out", ec);   // results of another deck are stale
+        fs::remove(folder + "/infra.txt", ec);
+        fs::create_directories(folder, ec);
+        if (const std::string err = writeFileAtomic(deckPath, texts[run]); !err.empty()) {
+            diags.error({deckPath, 0, 0}, "cannot write the run deck: " + err);
+            return false;
+        }
     }
     if (const std::string err = writeFileAtomic(dir + "/manifest.csv", manifest); !err.empty()) {
         diags.error({dir + "/manifest.csv", 0, 0}, "cannot write the manifest: " + err);

@@ -136,6 +136,11 @@ int runCases(const std::string& dir, const std::vector<int>& cases, double timeo
             std::cerr << fmt::format("treetops campaign: error: --case {}: {} has runs 0 to {}\n", run, dir, runs - 1);
             return 2;
         }
+    for (int run : cases)
+        if (!fs::exists(runDir(dir, run) + "/deck.dat")) {
+            std::cerr << fmt::format("treetops campaign: error: {}/deck.dat is missing; run treetops campaign generate again\n", runDir(dir, run));
+            return 2;
+        }
     bool infra = false;
     for (int run : cases) {
         bool done = false;

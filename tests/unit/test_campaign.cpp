@@ -14,6 +14,7 @@ using namespace tt;
 using namespace tt::campaign;
 using tt::testing::TempDir;
 using tt::testing::inDir;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -258,4 +259,26 @@ TEST_CASE("campaign summary: metrics of a series and requirements") {
     CHECK(r.output == "H1.Q1");
     CHECK_FALSE(r.greater);
     CHECK(parseRequirement("X.MEAN>1", r) != "");
+}
+
+TEST_CASE("campaign: a run deck that fails the checks is reported at its path and nothing is written") {
+    TempDir dir;
+    dir.write("base.dat", kSpring);
+    dir.write("c.dat",
+              "INCLUDE base.dat\n"
+              "CAMPAIGN\n"
+              "VARY    M           BODY        1           MASS        LIST        1.0\n"
+              "+       -1.0\n");
+    inDir(dir.path(), [&] {
+        Diagnostics diags;
+        Campaign c = readCampaign("c.dat", diags);
+        REQUIRE_FALSE(diags.hasErrors());
+        CHECK_FALSE(generate(c, "out", diags));
+        REQUIRE(diags.hasErrors());
+        CHECK(diags.all().front().format().rfind("out/runs/00001/deck.dat:3:33: error: ", 0) == 0);
+        bool named = false;
+        for (const Diagnostic& d : diags.all()) named = named || d.message.find("run 1 of the campaign (M=-1.0)") != std::string::npos;
+        CHECK(named);
+        CHECK_FALSE(fs::exists(dir.path() / "out"));
+    });
 }
