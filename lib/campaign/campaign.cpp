@@ -1,5 +1,6 @@
 #include "campaign/campaign.hpp"
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -26,7 +27,9 @@ std::string upper(std::string s) {
     return s;
 }
 
-bool isCampaignCard(const std::string& name) { return name == "CAMPAIGN" || name == "VARY" || name == "CORREL"; }
+bool isCampaignCard(const std::string& name) {
+    return name == "CAMPAIGN" || name == "VARY" || name == "CORREL" || name == "DERIVE";
+}
 
 // Parses the VARY/CAMPAIGN/CORREL cards; one instance per campaign file.
 class Parser {
@@ -38,6 +41,8 @@ private:
     void campaignCard(const Card& card);
     void varyCard(const Card& card);
     void correlCard(const Card& card);
+    void deriveCard(const Card& card);
+    bool newVariable(const Card& card, Variable& v);
     bool number(const Card& card, int i, const char* field, double& v);
     bool findTarget(const Card& card, Variable& v);
     void checkParams(const Card& card, Variable& v);
@@ -114,7 +119,7 @@ bool Parser::findTarget(const Card& card, Variable& v) {
     const std::string field = upper(card.fields[3].text);
     const CardDef* def = findCardDef(name);
     if (!def) {
-        diags_.error(card.fields[1].loc, fmt::format("VARY field CARD: \"{}\" is not a card with fields (manual/deck-reference.md names them)", card.fields[1].text));
+        diags_.error(card.fields[1].loc, fmt::format("{} field CARD: \"{}\" is not a card with fields (manual/deck-reference.md names them)", card.name, card.fields[1].text));
         return false;
     }
     int found = 0;
@@ -126,8 +131,8 @@ bool Parser::findTarget(const Card& card, Variable& v) {
     }
     if (found != 1) {
         diags_.error(card.fields[2].loc, found == 0
-            ? fmt::format("VARY {}: the deck has no {} card with key \"{}\" (the key is the card's key fields joined by '/', e.g. 1/2 for HINIT 1 DOF 2)", v.name, name, key)
-            : fmt::format("VARY {}: the deck has {} {} cards with key \"{}\"; a varied card must be unique", v.name, found, name, key));
+            ? fmt::format("{} {}: the deck has no {} card with key \"{}\" (the key is the card's key fields joined by '/', e.g. 1/2 for HINIT 1 DOF 2)", card.name, v.name, name, key)
+            : fmt::format("{} {}: the deck has {} {} cards with key \"{}\"; a varied card must be unique", card.name, v.name, found, name, key));
         return false;
     }
     v.field = -1;
@@ -139,15 +144,15 @@ bool Parser::findTarget(const Card& card, Variable& v) {
     }
     const FieldKind kind = v.field < 0 ? FieldKind::Unused : fieldKind(*def, v.field);
     if (v.field < 0 || kind == FieldKind::Unused) {
-        diags_.error(card.fields[3].loc, fmt::format("VARY {}: {} has no field \"{}\" (give a field name of the deck reference or its number)", v.name, name, card.fields[3].text));
+        diags_.error(card.fields[3].loc, fmt::format("{} {}: {} has no field \"{}\" (give a field name of the deck reference or its number)", card.name, v.name, name, card.fields[3].text));
         return false;
     }
     if (kind == FieldKind::Text) {
-        diags_.error(card.fields[3].loc, fmt::format("VARY {}: {} field {} is a keyword; only numeric fields vary", v.name, name, field));
+        diags_.error(card.fields[3].loc, fmt::format("{} {}: {} field {} is a keyword; only numeric fields vary", card.name, v.name, name, field));
         return false;
     }
     if (v.field >= static_cast<int>(c_.deck->cards[v.card].fields.size())) {
-        diags_.error(card.fields[3].loc, fmt::format("VARY {}: the {} {} card has no line for field {}; write the card with a value there first", v.name, name, key, field));
+        diags_.error(card.fields[3].loc, fmt::format("{} {}: the {} {} card has no line for field {}; write the card with a value there first", card.name, v.name, name, key, field));
         return false;
     }
     v.integer = kind == FieldKind::Int;
@@ -185,6 +190,7 @@ void Parser::checkParams(const Card& card, Variable& v) {
         else if (normalMass(v.params[0], v.params[1], v.params[2], v.params[3]) < 1e-3)
             bad("TNORMAL: less than 0.1 % of the normal lies between LOWER and UPPER; widen them (draws are resampled, not clamped)");
         break;
+    case How::Derived: break;
     case How::Discrete: {
         if (np == 0 || np % 2) { bad("DISCRETE takes pairs VALUE WEIGHT"); break; }
         std::vector<double> values;
@@ -212,29 +218,14 @@ void Parser::varyCard(const Card& card) {
         {"LIST", How::List}, {"LIN", How::Lin}, {"LOG", How::Log}, {"UNIFORM", How::Uniform},
         {"NORMAL", How::Normal}, {"TNORMAL", How::TNormal}, {"LOGNORM", How::LogNormal}, {"DISCRETE", How::Discrete}};
     Variable v;
-    v.loc = card.loc;
     v.name = upper(card.fields[0].text);
-    if (v.name.empty()) {
-        diags_.error(card.fields[0].loc, "VARY field NAME: a variable name is required (it heads its manifest column)");
-        return;
-    }
-    for (const Variable& o : c_.vars)
-        if (o.name == v.name) {
-            diags_.error(card.fields[0].loc, fmt::format("VARY {}: the name is used twice; each variable needs its own", v.name));
-            return;
-        }
     const auto how = hows.find(upper(card.fields[4].text));
     if (how == hows.end()) {
         diags_.error(card.fields[4].loc, fmt::format("VARY field HOW: expected LIST, LIN, LOG, UNIFORM, NORMAL, TNORMAL, LOGNORM or DISCRETE, got \"{}\"", card.fields[4].text));
         return;
     }
     v.how = how->second;
-    if (!findTarget(card, v)) return;
-    for (const Variable& o : c_.vars)
-        if (o.card == v.card && o.field == v.field) {
-            diags_.error(card.fields[3].loc, fmt::format("VARY {}: that field is already varied by {}", v.name, o.name));
-            return;
-        }
+    if (!newVariable(card, v)) return;
     int last = static_cast<int>(card.fields.size()) - 1;
     while (last >= 5 && card.fields[last].text.empty()) --last;
     for (int i = 5; i <= last; ++i) {
@@ -245,6 +236,52 @@ void Parser::varyCard(const Card& card) {
     const int before = diags_.errorCount();
     checkParams(card, v);
     if (diags_.errorCount() == before) c_.vars.push_back(v);
+}
+
+// Name, target card and field of a VARY or DERIVE card, checked against the others.
+bool Parser::newVariable(const Card& card, Variable& v) {
+    v.loc = card.loc;
+    v.name = upper(card.fields[0].text);
+    if (v.name.empty()) {
+        diags_.error(card.fields[0].loc, fmt::format("{} field NAME: a variable name is required (it heads its manifest column)", card.name));
+        return false;
+    }
+    for (const Variable& o : c_.vars)
+        if (o.name == v.name) {
+            diags_.error(card.fields[0].loc, fmt::format("{} {}: the name is used twice; each variable needs its own", card.name, v.name));
+            return false;
+        }
+    if (!findTarget(card, v)) return false;
+    for (const Variable& o : c_.vars)
+        if (o.card == v.card && o.field == v.field) {
+            diags_.error(card.fields[3].loc, fmt::format("{} {}: that field is already varied by {}", card.name, v.name, o.name));
+            return false;
+        }
+    return true;
+}
+
+void Parser::deriveCard(const Card& card) {
+    Variable v;
+    v.how = How::Derived;
+    if (!newVariable(card, v)) return;
+    if (v.integer) {
+        diags_.error(card.fields[3].loc, fmt::format("DERIVE {}: an integer field cannot take a computed value", v.name));
+        return;
+    }
+    // the expression: every field from EXPR on, joined (blanks do not matter in it)
+    for (size_t i = 4; i < card.fields.size(); ++i) v.exprText += card.fields[i].text;
+    std::vector<std::string> names;
+    for (const Variable& o : c_.vars) names.push_back(o.name);
+    int column = 0;
+    if (v.exprText.empty()) {
+        diags_.error(card.fields[4].loc, fmt::format("DERIVE {}: the expression is missing (field EXPR and on)", v.name));
+        return;
+    }
+    if (const std::string why = compileExpr(v.exprText, names, v.expr, column); !why.empty()) {
+        diags_.error(card.fields[4].loc, fmt::format("DERIVE {}: in \"{}\" at character {}: {}", v.name, v.exprText, column + 1, why));
+        return;
+    }
+    c_.vars.push_back(std::move(v));
 }
 
 void Parser::correlCard(const Card& card) {
@@ -299,10 +336,12 @@ void Parser::run() {
         if (!c_.campaignCard[i] || card.bad) continue;
         if (card.name == "CAMPAIGN") campaignCard(card);
         else if (card.name == "VARY") varyCard(card);
+        else if (card.name == "DERIVE") deriveCard(card);
         else correlCard(card);
     }
     if (!seen_) diags_.error({c_.path, 0, 0}, "no CAMPAIGN card: a campaign file needs one (CAMPAIGN SEED RUNS)");
-    if (c_.vars.empty() && seen_) diags_.error({c_.path, 0, 0}, "no VARY card: a campaign varies at least one field");
+    if (std::none_of(c_.vars.begin(), c_.vars.end(), [](const Variable& v) { return v.how != How::Derived; }) && seen_)
+        diags_.error({c_.path, 0, 0}, "no VARY card: a campaign varies at least one field");
     buildCorrelation();
     long long runs = 1;
     for (const Variable& v : c_.vars)
@@ -452,8 +491,14 @@ std::vector<std::string> runValues(const Campaign& c, int run) {
         else if (v.how == How::TNormal) x[i] = truncatedNormal(c.seed, r, v.name, v.params[0], v.params[1], v.params[2], v.params[3]);
         else if (v.how == How::Discrete) x[i] = v.params[discreteIndex(uniform01(c.seed, r, v.name), v.weights)];
     }
-    std::vector<std::string> text;
-    for (size_t i = 0; i < c.vars.size(); ++i) text.push_back(fieldText(x[i], c.vars[i].integer));
+    // derived values from the values as written, in card order
+    std::vector<std::string> text(c.vars.size());
+    for (size_t i = 0; i < c.vars.size(); ++i) {
+        const Variable& v = c.vars[i];
+        if (v.how == How::Derived) x[i] = evalExpr(v.expr, x);
+        text[i] = fieldText(x[i], v.integer);
+        if (parseReal(text[i], x[i]) != RealStatus::Ok) x[i] = std::nan("");
+    }
     return text;
 }
 

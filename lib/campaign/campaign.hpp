@@ -1,22 +1,25 @@
 // Campaigns: a campaign file (a deck that INCLUDEs or holds the base deck, plus
-// CAMPAIGN, VARY and CORREL cards, manual/deck-reference.md §10) turned into
-// one deck per run and a manifest (manual/campaigns.md).
+// CAMPAIGN, VARY, DERIVE and CORREL cards, manual/deck-reference.md §10) turned into
+// one deck per run and a manifest; DERIVE cards set a field from the others (manual/campaigns.md).
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 #include "deck/deck.hpp"
 #include "deck/diagnostics.hpp"
+#include "campaign/expr.hpp"
 
 namespace tt::campaign {
 
-enum class How { List, Lin, Log, Uniform, Normal, TNormal, LogNormal, Discrete };
+enum class How { List, Lin, Log, Uniform, Normal, TNormal, LogNormal, Discrete, Derived };
 
 struct Variable {
     std::string name;        // upper case, the manifest column
     How how = How::List;
     std::vector<double> params;   // LIST values; LIN/LOG a b n; distribution parameters
     std::vector<double> weights;  // DISCRETE weights (params hold the values)
+    Expr expr;                    // DERIVE: of the variables above
+    std::string exprText;
     int card = -1;           // index of the varied card in the deck
     int field = -1;          // index of the varied field on that card
     bool integer = false;    // an Int field: values written as integers

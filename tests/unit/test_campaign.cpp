@@ -282,3 +282,73 @@ TEST_CASE("campaign: a run deck that fails the checks is reported at its path an
         CHECK_FALSE(fs::exists(dir.path() / "out"));
     });
 }
+
+TEST_CASE("campaign expressions: precedence, functions and errors") {
+    const std::vector<std::string> names{"A", "B", "C.X"};
+    const std::vector<double> values{1.5, 2.5, 16.0};
+    auto value = [&](const std::string& text) {
+        Expr e;
+        int column = 0;
+        const std::string why = compileExpr(text, names, e, column);
+        REQUIRE_MESSAGE(why.empty(), why);
+        return evalExpr(e, values);
+    };
+    CHECK(value("2*(A+B)^2 - SQRT(c.x)/4") == doctest::Approx(2 * 16.0 - 1.0));
+    CHECK(value("-2^2") == -4);            // ^ binds tighter than unary minus
+    CHECK(value("2^3^2") == 512);          // and to the right
+    CHECK(value("A - B - 1") == -2);       // - to the left
+    CHECK(value("1.5e1 / 3 * 2") == 10);
+    CHECK(value("EXP(LOG(B)) + ABS(-A) + SIN(0) + COS(0)") == doctest::Approx(2.5 + 1.5 + 1));
+    auto error = [&](const std::string& text, int& column) {
+        Expr e;
+        return compileExpr(text, names, e, column);
+    };
+    int column = -1;
+    CHECK(error("A +", column).find("ends too early") != std::string::npos);
+    CHECK(error("A + FOO", column).find("\"FOO\" is not a variable declared above") != std::string::npos);
+    CHECK(column == 4);
+    CHECK(error("(A + B", column).find("')' is missing") != std::string::npos);
+    CHECK(error("A B", column).find("unexpected \"B\"") != std::string::npos);
+    CHECK(error("SQRT A", column).find("SQRT needs its argument in parentheses") != std::string::npos);
+}
+
+TEST_CASE("campaign: a DERIVE card sets a field from the written values above it") {
+    TempDir dir;
+    dir.write("base.dat", kSpring);
+    dir.write("c.dat",
+              "INCLUDE base.dat\n"
+              "CAMPAIGN 4           30\n"
+              "VARY    IXX         BODY        1           IXX         NORMAL      1.0\n"
+              "+       0.1\n"
+              "VARY    IYY         BODY        1           IYY         UNIFORM     1.0\n"
+              "+       2.0\n"
+              "$ a thin plate in the x-y plane: IZZ = IXX + IYY\n"
+              "DERIVE  IZZ         BODY        1           IZZ         IXX + IYY\n"
+              "DERIVE,K,HSPRING,1/1,K,100 * (IZZ - 1) ^ 2\n");
+    inDir(dir.path(), [&] {
+        Diagnostics diags;
+        Campaign c = readCampaign("c.dat", diags);
+        REQUIRE_FALSE(diags.hasErrors());
+        REQUIRE(c.runCount() == 30);
+        for (int r = 0; r < 30; ++r) {
+            const std::vector<std::string> v = runValues(c, r);
+            const double ixx = std::stod(v[0]), iyy = std::stod(v[1]), izz = std::stod(v[2]), k = std::stod(v[3]);
+            CHECK(izz == doctest::Approx(ixx + iyy).epsilon(1e-9));
+            CHECK(k == doctest::Approx(100 * (izz - 1) * (izz - 1)).epsilon(1e-9));
+            const std::string deck = runDeckText(c, v);
+            CHECK(deck.find("DERIVE") == std::string::npos);
+            CHECK(deck.find("+       " + v[0]) != std::string::npos);
+            CHECK(deck.find("HSPRING,1,1," + v[3] + "\n") != std::string::npos);
+        }
+        REQUIRE(generate(c, "out", diags));
+        CHECK(dir.read("out/manifest.csv").rfind("RUN,IXX,IYY,IZZ,K,DECK_HASH\n", 0) == 0);
+    });
+    dir.write("bad.dat", "INCLUDE base.dat\nCAMPAIGN\nVARY    M           BODY        1           MASS        LIST        1.0\n"
+                         "DERIVE  K           HSPRING     1/1         K           M*KK\n");
+    inDir(dir.path(), [&] {
+        Diagnostics diags;
+        readCampaign("bad.dat", diags);
+        REQUIRE(diags.hasErrors());
+        CHECK(diags.all().front().format().rfind("bad.dat:4:57: error: DERIVE K: in \"M*KK\" at character 3: \"KK\" is not a variable declared above", 0) == 0);
+    });
+}
