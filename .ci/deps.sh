@@ -3,7 +3,7 @@
 # or prints the one apt-get line to run (otherwise).
 set -u
 need=(g++ make pkg-config libeigen3-dev libgsl-dev libfmt-dev libncurses-dev doctest-dev tmux gnuplot-nox
-      parallel openssh-server openssh-client slurm-wlm munge)   # the last line: campaign executors (make test-engines)
+      parallel openssh-server openssh-client slurm-wlm munge time)   # the last line: campaign executors (make test-engines, make bench-campaign)
 missing=()
 for p in "${need[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

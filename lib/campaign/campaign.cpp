@@ -28,7 +28,7 @@ std::string upper(std::string s) {
 }
 
 bool isCampaignCard(const std::string& name) {
-    return name == "CAMPAIGN" || name == "VARY" || name == "CORREL" || name == "DERIVE";
+    return name == "CAMPAIGN" || name == "VARY" || name == "CORREL" || name == "DERIVE" || name == "ROWS";
 }
 
 // Parses the VARY/CAMPAIGN/CORREL cards; one instance per campaign file.
@@ -42,6 +42,8 @@ private:
     void varyCard(const Card& card);
     void correlCard(const Card& card);
     void deriveCard(const Card& card);
+    void rowsCard(const Card& card);
+    bool rowsVariable(const Card& card, Variable& v);
     bool newVariable(const Card& card, Variable& v);
     bool number(const Card& card, int i, const char* field, double& v);
     bool findTarget(const Card& card, Variable& v);
@@ -190,7 +192,8 @@ void Parser::checkParams(const Card& card, Variable& v) {
         else if (normalMass(v.params[0], v.params[1], v.params[2], v.params[3]) < 1e-3)
             bad("TNORMAL: less than 0.1 % of the normal lies between LOWER and UPPER; widen them (draws are resampled, not clamped)");
         break;
-    case How::Derived: break;
+    case How::Derived:
+    case How::Rows: break;
     case How::Discrete: {
         if (np == 0 || np % 2) { bad("DISCRETE takes pairs VALUE WEIGHT"); break; }
         std::vector<double> values;
@@ -216,16 +219,21 @@ void Parser::checkParams(const Card& card, Variable& v) {
 void Parser::varyCard(const Card& card) {
     static const std::map<std::string, How> hows = {
         {"LIST", How::List}, {"LIN", How::Lin}, {"LOG", How::Log}, {"UNIFORM", How::Uniform},
-        {"NORMAL", How::Normal}, {"TNORMAL", How::TNormal}, {"LOGNORM", How::LogNormal}, {"DISCRETE", How::Discrete}};
+        {"NORMAL", How::Normal}, {"TNORMAL", How::TNormal}, {"LOGNORM", How::LogNormal}, {"DISCRETE", How::Discrete},
+        {"ROWS", How::Rows}};
     Variable v;
     v.name = upper(card.fields[0].text);
     const auto how = hows.find(upper(card.fields[4].text));
     if (how == hows.end()) {
-        diags_.error(card.fields[4].loc, fmt::format("VARY field HOW: expected LIST, LIN, LOG, UNIFORM, NORMAL, TNORMAL, LOGNORM or DISCRETE, got \"{}\"", card.fields[4].text));
+        diags_.error(card.fields[4].loc, fmt::format("VARY field HOW: expected LIST, LIN, LOG, UNIFORM, NORMAL, TNORMAL, LOGNORM, DISCRETE or ROWS, got \"{}\"", card.fields[4].text));
         return;
     }
     v.how = how->second;
     if (!newVariable(card, v)) return;
+    if (v.how == How::Rows) {
+        if (rowsVariable(card, v)) c_.vars.push_back(v);
+        return;
+    }
     int last = static_cast<int>(card.fields.size()) - 1;
     while (last >= 5 && card.fields[last].text.empty()) --last;
     for (int i = 5; i <= last; ++i) {
@@ -236,6 +244,90 @@ void Parser::varyCard(const Card& card) {
     const int before = diags_.errorCount();
     checkParams(card, v);
     if (diags_.errorCount() == before) c_.vars.push_back(v);
+}
+
+// VARY NAME ... ROWS TABLE: the column headed NAME of a ROWS table above.
+bool Parser::rowsVariable(const Card& card, Variable& v) {
+    const std::string table = upper(card.fields[5].text);
+    for (int t = 0; t < static_cast<int>(c_.tables.size()); ++t)
+        if (c_.tables[t].name == table) v.table = t;
+    if (v.table < 0) {
+        diags_.error(card.fields[5].loc, fmt::format("VARY {}: ROWS needs the name of a ROWS table above, got \"{}\"", v.name, card.fields[5].text));
+        return false;
+    }
+    const RowTable& t = c_.tables[v.table];
+    for (int k = 0; k < static_cast<int>(t.columns.size()); ++k)
+        if (t.columns[k] == v.name) v.column = k;
+    if (v.column < 0) {
+        diags_.error(card.fields[0].loc, fmt::format("VARY {}: the ROWS table {} has no column headed {} (the variable's NAME picks the column)", v.name, t.name, v.name));
+        return false;
+    }
+    for (const std::vector<double>& row : t.rows)
+        if (v.integer && row[v.column] != std::floor(row[v.column])) {
+            diags_.error(card.fields[3].loc, fmt::format("VARY {}: the field is an integer field and column {} of {} holds {}", v.name, v.name, t.name, formatReal(row[v.column])));
+            return false;
+        }
+    return true;
+}
+
+// ROWS NAME FILE: a table file (a header of names, then rows of numbers, '#' comments).
+void Parser::rowsCard(const Card& card) {
+    RowTable t;
+    t.name = upper(card.fields[0].text);
+    const std::string file = card.fields[1].text;
+    if (t.name.empty() || file.empty()) {
+        diags_.error(card.loc, "ROWS card: expected a table NAME and its FILE");
+        return;
+    }
+    fs::path path(file);
+    if (path.is_relative()) path = fs::path(c_.deck->files[card.file].path).parent_path() / path;   // as an INCLUDE
+    std::string text;
+    if (!readFile(path.string(), text)) {
+        diags_.error(card.fields[1].loc, fmt::format("ROWS {}: cannot read the table file \"{}\"", t.name, path.string()));
+        return;
+    }
+    int lineNo = 0;
+    size_t pos = 0;
+    while (pos < text.size()) {
+        const size_t nl = text.find('\n', pos);
+        std::string line = text.substr(pos, nl == std::string::npos ? std::string::npos : nl - pos);
+        pos = nl == std::string::npos ? text.size() : nl + 1;
+        ++lineNo;
+        if (line.find_first_not_of(" \r") == std::string::npos || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        for (size_t from = 0;;) {
+            const size_t comma = line.find(',', from);
+            std::string cell = line.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+            const size_t b = cell.find_first_not_of(" \r"), e = cell.find_last_not_of(" \r");
+            cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+            if (comma == std::string::npos) break;
+            from = comma + 1;
+        }
+        const SourceLoc at{path.string(), lineNo, 1};
+        if (t.columns.empty()) {
+            for (const std::string& c : cells) t.columns.push_back(upper(c));
+            continue;
+        }
+        if (cells.size() != t.columns.size()) {
+            diags_.error(at, fmt::format("ROWS {}: {} values on this line, the header names {}", t.name, cells.size(), t.columns.size()));
+            return;
+        }
+        std::vector<double> row;
+        for (const std::string& c : cells) {
+            double x = 0;
+            if (parseReal(c, x) != RealStatus::Ok) {
+                diags_.error(at, fmt::format("ROWS {}: \"{}\" is not a number", t.name, c));
+                return;
+            }
+            row.push_back(x);
+        }
+        t.rows.push_back(std::move(row));
+    }
+    if (t.rows.empty()) {
+        diags_.error(card.fields[1].loc, fmt::format("ROWS {}: the table file has no rows (a header line of names, then rows of numbers)", t.name));
+        return;
+    }
+    c_.tables.push_back(std::move(t));
 }
 
 // Name, target card and field of a VARY or DERIVE card, checked against the others.
@@ -337,6 +429,7 @@ void Parser::run() {
         if (card.name == "CAMPAIGN") campaignCard(card);
         else if (card.name == "VARY") varyCard(card);
         else if (card.name == "DERIVE") deriveCard(card);
+        else if (card.name == "ROWS") rowsCard(card);
         else correlCard(card);
     }
     if (!seen_) diags_.error({c_.path, 0, 0}, "no CAMPAIGN card: a campaign file needs one (CAMPAIGN SEED RUNS)");
@@ -490,6 +583,13 @@ std::vector<std::string> runValues(const Campaign& c, int run) {
         if (v.how == How::Uniform) x[i] = v.params[0] + (v.params[1] - v.params[0]) * uniform01(c.seed, r, v.name);
         else if (v.how == How::TNormal) x[i] = truncatedNormal(c.seed, r, v.name, v.params[0], v.params[1], v.params[2], v.params[3]);
         else if (v.how == How::Discrete) x[i] = v.params[discreteIndex(uniform01(c.seed, r, v.name), v.weights)];
+        else if (v.how == How::Rows) {
+            // one row per run and table, shared by all its variables: drawn by the table's name
+            const RowTable& t = c.tables[v.table];
+            const size_t n = t.rows.size();
+            const size_t row = std::min(n - 1, static_cast<size_t>(uniform01(c.seed, r, "ROWS " + t.name) * static_cast<double>(n)));
+            x[i] = t.rows[row][v.column];
+        }
     }
     // derived values from the values as written, in card order
     std::vector<std::string> text(c.vars.size());

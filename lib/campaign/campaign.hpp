@@ -1,5 +1,5 @@
 // Campaigns: a campaign file (a deck that INCLUDEs or holds the base deck, plus
-// CAMPAIGN, VARY, DERIVE and CORREL cards, manual/deck-reference.md §10) turned into
+// CAMPAIGN, VARY, DERIVE, CORREL and ROWS cards, manual/deck-reference.md §10) turned into
 // one deck per run and a manifest; DERIVE cards set a field from the others (manual/campaigns.md).
 #pragma once
 #include <cstdint>
@@ -11,7 +11,14 @@
 
 namespace tt::campaign {
 
-enum class How { List, Lin, Log, Uniform, Normal, TNormal, LogNormal, Discrete, Derived };
+enum class How { List, Lin, Log, Uniform, Normal, TNormal, LogNormal, Discrete, Derived, Rows };
+
+// A ROWS table: correlated sets, one row drawn per run for all its variables.
+struct RowTable {
+    std::string name;                         // upper case
+    std::vector<std::string> columns;         // header names, upper case
+    std::vector<std::vector<double>> rows;
+};
 
 struct Variable {
     std::string name;        // upper case, the manifest column
@@ -19,6 +26,7 @@ struct Variable {
     std::vector<double> params;   // LIST values; LIN/LOG a b n; distribution parameters
     std::vector<double> weights;  // DISCRETE weights (params hold the values)
     Expr expr;                    // DERIVE: of the variables above
+    int table = -1, column = -1;  // ROWS: the table and the column headed by NAME
     std::string exprText;
     int card = -1;           // index of the varied card in the deck
     int field = -1;          // index of the varied field on that card
@@ -34,6 +42,7 @@ struct Campaign {
     std::uint64_t seed = 0;
     int repeats = 1;                 // CAMPAIGN RUNS: runs per grid point
     std::vector<Variable> vars;
+    std::vector<RowTable> tables;
     std::vector<int> normals;        // indices of NORMAL/LOGNORM variables, in order
     std::vector<double> cholesky;    // lower factor of their correlation matrix
     std::vector<char> campaignCard;  // per deck card: a campaign card (left out of run decks)

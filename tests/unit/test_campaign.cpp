@@ -352,3 +352,48 @@ TEST_CASE("campaign: a DERIVE card sets a field from the written values above it
         CHECK(diags.all().front().format().rfind("bad.dat:4:57: error: DERIVE K: in \"M*KK\" at character 3: \"KK\" is not a variable declared above", 0) == 0);
     });
 }
+
+TEST_CASE("campaign: ROWS tables give whole rows, each run one row drawn for all its variables") {
+    TempDir dir;
+    dir.write("base.dat", kSpring);
+    dir.write("tables/massprops.csv", "# measured sets\nMASS,IXX,IYY\n1.0,10.0,20.0\n2.0,11.0,21.0\n3.0,12.0,22.0\n");
+    dir.write("c.dat",
+              "INCLUDE base.dat\n"
+              "CAMPAIGN 8           100\n"
+              "ROWS,MP,tables/massprops.csv\n"
+              "VARY    IYY         BODY        1           IYY         ROWS        MP\n"
+              "VARY    MASS        BODY        1           MASS        ROWS        MP\n"
+              "VARY    K           HSPRING     1/1         K           UNIFORM     1.0\n"
+              "+       2.0\n");
+    inDir(dir.path(), [&] {
+        Diagnostics diags;
+        Campaign c = readCampaign("c.dat", diags);
+        REQUIRE_FALSE(diags.hasErrors());
+        std::map<std::string, int> seen;
+        for (int r = 0; r < 100; ++r) {
+            const std::vector<std::string> v = runValues(c, r);
+            ++seen[v[1] + "/" + v[0]];
+        }
+        // only the table's (MASS, IYY) pairs, and every one of them
+        CHECK(seen.size() == 3);
+        CHECK(seen.count("1.0/20.0") == 1);
+        CHECK(seen.count("2.0/21.0") == 1);
+        CHECK(seen.count("3.0/22.0") == 1);
+    });
+    auto firstError = [&](const std::string& table, const std::string& vary) {
+        dir.write("t.csv", table);
+        dir.write("bad.dat", "INCLUDE base.dat\nCAMPAIGN 1           5\nROWS,MP,t.csv\n" + vary);
+        std::string msg;
+        inDir(dir.path(), [&] {
+            Diagnostics diags;
+            readCampaign("bad.dat", diags);
+            if (diags.hasErrors()) msg = diags.all().front().format();
+        });
+        return msg;
+    };
+    const std::string vary = "VARY    IXX         BODY        1           IXX         ROWS        MP\n";
+    CHECK(firstError("IXX\n1.0\nx\n", vary).rfind("t.csv:3:1: error: ROWS MP: \"x\" is not a number", 0) == 0);
+    CHECK(firstError("IXX,IYY\n1.0\n", vary).rfind("t.csv:2:1: error: ROWS MP: 1 values on this line, the header names 2", 0) == 0);
+    CHECK(firstError("IYY\n1.0\n", vary).find("the ROWS table MP has no column headed IXX") != std::string::npos);
+    CHECK(firstError("IXX\n1.0\n", "VARY    IXX         BODY        1           IXX         ROWS        NO\n").find("ROWS needs the name of a ROWS table above") != std::string::npos);
+}
