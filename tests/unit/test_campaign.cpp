@@ -397,3 +397,16 @@ TEST_CASE("campaign: ROWS tables give whole rows, each run one row drawn for all
     CHECK(firstError("IYY\n1.0\n", vary).find("the ROWS table MP has no column headed IXX") != std::string::npos);
     CHECK(firstError("IXX\n1.0\n", "VARY    IXX         BODY        1           IXX         ROWS        NO\n").find("ROWS needs the name of a ROWS table above") != std::string::npos);
 }
+
+TEST_CASE("campaign: a run deck's USERLIB path is made absolute (the run deck lives elsewhere)") {
+    TempDir dir;
+    dir.write("base/deck.dat", std::string(kSpring) + "USERLIB 1 lib/ctl.so ctl\n");
+    dir.write("c.dat", "INCLUDE base/deck.dat\nCAMPAIGN\nVARY    K           HSPRING     1/1         K           LIST        1.0\n");
+    inDir(dir.path(), [&] {
+        Diagnostics diags;
+        Campaign c = readCampaign("c.dat", diags);
+        REQUIRE_FALSE(diags.hasErrors());
+        const std::string deck = runDeckText(c, runValues(c, 0));
+        CHECK(deck.find("USERLIB 1 " + (fs::current_path() / "base/lib/ctl.so").string() + " ctl\n") != std::string::npos);
+    });
+}
