@@ -625,6 +625,16 @@ void checkDeckFile(const std::string& path, Diagnostics& diags) {
     if (!diags.hasErrors()) checkController(spec, model, diags);
 }
 
+// Run folders of an earlier, larger campaign: not runs of this one.
+void removeRunsFrom(const std::string& dir, int runs) {
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir + "/runs", ec)) {
+        const std::string n = e.path().filename().string();
+        if (n.size() == 5 && n.find_first_not_of("0123456789") == std::string::npos && std::stoi(n) >= runs)
+            fs::remove_all(e.path(), ec);
+    }
+}
+
 // The errors of a run deck checked under `scratch`, told at the run deck's own path.
 void reportRun(const Campaign& c, const Diagnostics& check, const std::string& scratch, const std::string& deckPath,
                int run, const std::vector<std::string>& values, Diagnostics& diags) {
@@ -686,6 +696,7 @@ bool generate(const Campaign& c, const std::string& dir, Diagnostics& diags) {
         diags.error({dir + "/manifest.csv", 0, 0}, "cannot write the manifest: " + err);
         return false;
     }
+    removeRunsFrom(dir, c.runCount());
     return true;
 }
 
