@@ -158,6 +158,7 @@ TEST_CASE("campaign: a grid rewrites only the varied fields of an INCLUDEd base 
         CHECK(deck.find("VARY") == std::string::npos);
         REQUIRE(generate(c, "out", diags));
         CHECK(dir.read("out/runs/00005/deck.dat") == deck);
+        CHECK(dir.read("out/manifest.csv").rfind("RUN,K,Q0,DECK_HASH\n0,10.0,0.0," + hashText(runDeckText(c, runValues(c, 0))) + "\n", 0) == 0);
         // generating again keeps the results of unchanged decks; a smaller campaign drops the extra runs
         dir.write("out/runs/00005/out/status.txt", "ok\n");
         REQUIRE(generate(c, "out", diags));
@@ -168,7 +169,6 @@ TEST_CASE("campaign: a grid rewrites only the varied fields of an INCLUDEd base 
         CHECK(fs::exists("out/runs/00000/deck.dat"));
         CHECK_FALSE(fs::exists("out/runs/00001"));
         CHECK_FALSE(fs::exists("out/runs/00005"));
-        CHECK(dir.read("out/manifest.csv").rfind("RUN,K,Q0,DECK_HASH\n0,10.0,0.0," + hashText(runDeckText(c, runValues(c, 0))) + "\n", 0) == 0);
     });
 }
 
