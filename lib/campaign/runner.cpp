@@ -135,7 +135,7 @@ CaseStatus runCase(const std::string& dir, int run, const std::string& treetops,
     const std::string tmp = fmt::format("{}/out.tmp.{}", folder, ::getpid());
     fs::create_directories(tmp, ec);
     const auto start = std::chrono::steady_clock::now();
-    const Child child = runChild({treetops, folder + "/deck.dat", "-o", tmp + "/case"}, tmp + "/log.txt", timeout);
+    const Child child = runChild({treetops, "--quiet", folder + "/deck.dat", "-o", tmp + "/case"}, tmp + "/log.txt", timeout);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int st = child.status;
     if (child.startError.empty() && WIFEXITED(st) && (WEXITSTATUS(st) == 0 || WEXITSTATUS(st) == 1)) {

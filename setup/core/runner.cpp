@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
+#include <deque>
 #include <fcntl.h>
 #include <filesystem>
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
+#include "deck/format.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -326,6 +328,51 @@ std::vector<std::string> Run::report() const {
         v.push_back("Messages of treetops:");
         for (const std::string& l : out_.lines) v.push_back("  " + l);
     }
+    return v;
+}
+
+// .treeset-run-<pid>.dat left in the deck's folder by a treeset that was killed
+// during a run (kill -9): removed when that pid is no longer alive.
+int removeStaleRunCopies(const std::string& deckPath) {
+    std::error_code ec;
+    fs::path dir = fs::absolute(deckPath, ec).parent_path();
+    const std::string head = ".treeset-run-", tail = ".dat";
+    int removed = 0;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() <= head.size() + tail.size() || name.compare(0, head.size(), head) != 0 ||
+            name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
+            continue;
+        std::optional<int> pid = parseInteger(name.substr(head.size(), name.size() - head.size() - tail.size()));
+        if (!pid || *pid <= 0 || *pid == ::getpid()) continue;
+        if (::kill(*pid, 0) == 0 || errno != ESRCH) continue;   // alive (or not ours to judge)
+        std::error_code rm;
+        if (fs::remove(it->path(), rm)) ++removed;
+    }
+    return removed;
+}
+
+std::vector<std::string> listingTail(const std::string& path, size_t n) {
+    std::ifstream in(path);
+    std::deque<std::string> q;
+    std::string header;
+    bool headerDropped = false;
+    for (std::string l; std::getline(in, l);) {
+        size_t b = l.find_first_not_of(' ');
+        // The table's header: indented, "TIME" then the column names (not the "TIME HISTORIES" title).
+        if (b != std::string::npos && b > 0 && l.compare(b, 5, "TIME ") == 0) {
+            header = l;
+            headerDropped = false;
+        }
+        q.push_back(l);
+        if (q.size() > n) {
+            if (!header.empty() && q.front() == header) headerDropped = true;
+            q.pop_front();
+        }
+    }
+    std::vector<std::string> v;
+    if (headerDropped) v = {header, "   ..."};
+    v.insert(v.end(), q.begin(), q.end());
     return v;
 }
 

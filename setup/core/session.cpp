@@ -6,25 +6,83 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 #include "core/runner.hpp"
 #include "core/wizard.hpp"
 #include "deck/document.hpp"
 #include "deck/format.hpp"
+#include "util/files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace tt::setup {
 
+namespace {
+
+// A journal line that is no answer: "\x01crashed at answer N".
+constexpr char kMarker = '\x01';
+constexpr const char* kCrashTag = "\x01" "crashed at answer ";
+
+volatile std::sig_atomic_t gAnswers = 0;   // answers handed out this session
+volatile std::sig_atomic_t gJournalOk = 1; // every answer reached the journal
+char gJournalPath[4096];                   // where a crash marker goes ("" = nowhere)
+void (*gCrashCleanup)() = nullptr;         // e.g. endwin, before the message
+
+// Async-signal-safe: the marker with the answer count, a line on stderr, then the signal again.
+extern "C" void onCrash(int sig) {
+    char line[64] = "\x01" "crashed at answer ";
+    size_t n = std::strlen(line);
+    char digits[16];
+    int d = 0;
+    for (long v = gAnswers; d == 0 || v > 0; v /= 10) digits[d++] = static_cast<char>('0' + v % 10);
+    while (d > 0) line[n++] = digits[--d];
+    line[n++] = '\n';
+    if (gCrashCleanup) gCrashCleanup();
+    if (gJournalPath[0] && gJournalOk) {
+        int fd = ::open(gJournalPath, O_WRONLY | O_APPEND | O_CREAT, 0644);
+        if (fd >= 0) {
+            ssize_t w = ::write(fd, line, n);
+            (void)w;
+            ::close(fd);
+        }
+        const char msg[] = "\ntreeset: internal error (crashed); the answers are kept in the journal: run treeset "
+                           "again and recover all but the last (the one it crashed on)\n";
+        ssize_t w = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+        (void)w;
+    } else {
+        const char msg[] = "\ntreeset: internal error (crashed); this session's answers were not journalled\n";
+        ssize_t w = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+        (void)w;
+    }
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+}  // namespace
+
+void noteAnswer() { gAnswers = gAnswers + 1; }
+
+void setCrashCleanup(void (*cleanup)()) { gCrashCleanup = cleanup; }
+
 Journal::Journal(std::string deckPath) : path_(deckPath + ".journal"), deck_(std::move(deckPath)) {}
 
 void Journal::append(const std::string& line) {
+    if (disabled_) return;
     std::ofstream out(path_, std::ios::app | std::ios::binary);
     out << line << '\n';
     out.flush();
+    if (!out) {
+        ok_ = false;
+        gJournalOk = 0;
+    }
 }
 
 void Journal::clear() {
+    if (disabled_) return;
     std::error_code ec;
     fs::remove(path_, ec);
 }
@@ -32,21 +90,136 @@ void Journal::clear() {
 std::vector<std::string> Journal::lines() const {
     std::ifstream in(path_, std::ios::binary);
     std::vector<std::string> v;
-    for (std::string l; std::getline(in, l);) v.push_back(l);
+    for (std::string l; std::getline(in, l);)
+        if (l.empty() || l[0] != kMarker) v.push_back(l);
     return v;
 }
 
-bool Journal::recoverable() const {
+int Journal::crashedAt() const {
+    std::ifstream in(path_, std::ios::binary);
+    int at = 0;
+    const std::string tag = kCrashTag;
+    for (std::string l; std::getline(in, l);)
+        if (l.compare(0, tag.size(), tag) == 0) at = parseInteger(l.substr(tag.size())).value_or(0);
+    return at;
+}
+
+bool Journal::pending() const { return !lines().empty(); }
+
+bool Journal::deckNewer() const {
     std::error_code ec;
-    if (!fs::exists(path_, ec) || fs::file_size(path_, ec) == 0) return false;
-    if (!fs::exists(deck_, ec)) return true;
-    return fs::last_write_time(path_, ec) >= fs::last_write_time(deck_, ec);
+    if (!fs::exists(deck_, ec) || !fs::exists(path_, ec)) return false;
+    return fs::last_write_time(deck_, ec) > fs::last_write_time(path_, ec);
+}
+
+bool Journal::recoverable() const { return pending() && !deckNewer(); }
+
+bool Journal::reset(const std::vector<std::string>& answers) {
+    std::string text;
+    for (const std::string& a : answers) text += a + "\n";
+    if (writeFileAtomic(path_, text).empty()) return true;
+    ok_ = false;
+    gJournalOk = 0;
+    return false;
+}
+
+std::string Journal::keepAside() {
+    std::string to = path_ + ".old";
+    std::error_code ec;
+    for (int k = 2; fs::exists(to, ec); ++k) to = path_ + ".old." + std::to_string(k);
+    fs::rename(path_, to, ec);
+    return ec ? path_ : to;
+}
+
+void Journal::armCrashMarker() {
+    // A journal kept unread (RecoverMode::Keep) is not this session's: no marker goes there.
+    std::snprintf(gJournalPath, sizeof gJournalPath, "%s", disabled_ ? "" : path_.c_str());
+    gJournalOk = ok_ ? 1 : 0;
+    gAnswers = 0;
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, onCrash);
 }
 
 std::string JournalAsker::line(const Question& q) {
     std::string l = inner_.line(q);
-    journal_.append(l);
+    if (held_ > 0) --held_;
+    else journal_.append(l);
+    noteAnswer();
     return l;
+}
+
+std::string JournalNotice::line(const Question& q) {
+    std::string l = inner_.line(q);
+    if (!journal_.ok() && !journal_.disabled() && !told_) {
+        told_ = true;
+        inner_.error(fmt::format("cannot write the journal {}: the answers of this session are not kept (is the folder "
+                                 "read-only?); save the deck somewhere writable to keep the work",
+                                 journal_.path()));
+    }
+    return l;
+}
+
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+std::string shortQuoted(const std::string& s) { return "\"" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "\""; }
+
+}  // namespace
+
+std::vector<std::string> recoverJournal(Asker& ui, Journal& journal, RecoverMode mode, std::string& note) {
+    note.clear();
+    if (!journal.pending()) {
+        journal.clear();   // empty or only a marker: nothing to lose
+        return {};
+    }
+    std::vector<std::string> lines = journal.lines();
+    const size_t n = lines.size();
+    const int crashed = journal.crashedAt();
+    const size_t safe = crashed > 0 && static_cast<size_t>(crashed) <= n ? crashed - 1 : n - 1;
+    std::string about = fmt::format("{} holds {} answers of an unfinished session", journal.path(), n);
+    if (crashed > 0 && static_cast<size_t>(crashed) <= n)
+        about += fmt::format(" (treeset crashed on answer {}, {})", crashed, shortQuoted(lines[crashed - 1]));
+    if (journal.deckNewer()) about += "; the deck was written after them, so they may no longer fit it";
+    std::string choice;
+    if (mode == RecoverMode::Keep) {
+        journal.disable();
+        note = about + "; not recovered, as the input is not a terminal: the journal is kept and this session is not "
+                       "journalled; run treeset with --recover to replay them, or --fresh to start afresh";
+        return {};
+    }
+    if (mode == RecoverMode::Fresh) choice = "no";
+    else if (mode == RecoverMode::Recover) choice = crashed > 0 ? "but-last" : "all";
+    else {
+        const std::vector<std::string> choices{"all", "but-last", "no"};
+        Question q{about + "; recover them?",
+                   fmt::format("all: replay the {} answers and go on where the session stopped; but-last: replay the "
+                               "first {}{}; no: start afresh (the journal is kept as {}.old)",
+                               n, safe, crashed > 0 ? ", without the answer it crashed on" : "", journal.path()),
+                   crashed > 0 ? "but-last" : "all", choices, [choices](const std::string& a) {
+                       std::string l = lower(a);
+                       bool known = l == "yes" || l == "y" || l == "n" ||
+                                    std::find(choices.begin(), choices.end(), l) != choices.end();
+                       return known ? "" : fmt::format("expected all, but-last or no, got \"{}\"", a);
+                   }};
+        choice = lower(ask(ui, q));
+        if (choice == "yes" || choice == "y") choice = q.dflt;
+        if (choice == "n") choice = "no";
+    }
+    if (choice == "no") {
+        note = about + "; not recovered: kept as " + journal.keepAside();
+        return {};
+    }
+    if (choice == "but-last") {
+        lines.resize(safe);
+        note = fmt::format("{}; replaying the first {} (all {} kept in {})", about, safe, n, journal.keepAside());
+    } else {
+        note = fmt::format("{}; replaying them", about);
+    }
+    journal.reset(lines);
+    return lines;
 }
 
 std::string ReplayAsker::line(const Question& q) {
@@ -57,16 +230,11 @@ std::string ReplayAsker::line(const Question& q) {
     return l;
 }
 
-namespace {
-
-bool writeFile(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    return static_cast<bool>(out);
+bool changedOnDisk(const Document& doc) {
+    std::string now;
+    bool exists = readFile(doc.path(), now);
+    return exists != doc.hadFile() || (exists && now != doc.diskText());
 }
-
-}  // namespace
 
 bool saveDeck(Document& doc, std::string& why) {
     Diagnostics d;
@@ -79,28 +247,32 @@ bool saveDeck(Document& doc, std::string& why) {
             why = "the deck includes itself";
             return false;
         }
-    std::string text = writeDeck(*deck);
-    fs::path tmp = target.parent_path() / (".#" + target.filename().string() + "." + std::to_string(getpid()) + ".tmp");
-    if (!writeFile(tmp, text)) {
-        why = "cannot write " + tmp.string();
-        fs::remove(tmp, ec);
+    const bool exists = fs::exists(target, ec);
+    // No write bit counts as read-only even for root, whom access() lets write anything.
+    const bool noWriteBit = exists && (fs::status(target, ec).permissions() &
+                                       (fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write)) == fs::perms::none;
+    if (exists && (noWriteBit || ::access(target.c_str(), W_OK) != 0)) {
+        why = fmt::format("{} is read-only: nothing was written and its mode is kept; make it writable (chmod u+w {}) "
+                          "and save again, or copy your changes elsewhere", doc.path(), doc.path());
         return false;
     }
-    if (fs::exists(target, ec)) {
+    const fs::perms mode = exists ? fs::status(target, ec).permissions() : fs::perms::unknown;
+    std::string text = writeDeck(*deck);
+    if (exists) {
         fs::copy_file(target, target.string() + ".bak", fs::copy_options::overwrite_existing, ec);
         if (ec) {
-            why = "cannot keep the previous version as .bak: " + ec.message();
-            fs::remove(tmp, ec);
+            why = "cannot keep the previous version as .bak: " + ec.message() + "; nothing was written";
             return false;
         }
     }
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        why = ec.message();
-        fs::remove(tmp, ec);
+    std::string failed = writeFileAtomic(target.string(), text);
+    if (!failed.empty()) {
+        why = failed + " (is the folder writable?); nothing was written";
         return false;
     }
-    doc.markSaved();
+    // The new file keeps the old one's permissions.
+    if (mode != fs::perms::unknown) fs::permissions(target, mode, fs::perm_options::replace, ec);
+    doc.markSaved(text);
     return true;
 }
 
@@ -137,6 +309,14 @@ std::vector<ProblemEntry> problemEntries(const Document& doc, int* errors, int* 
     return out;
 }
 
+std::string nothingToRefer(const CardInfo& card, const Document& doc) {
+    const FieldInfo* f = fieldInfo(card, 0);
+    if (card.isText || !f || f->kind != Kind::Ref || !f->required()) return "";
+    Context ctx{doc.spec()};
+    if (ctx.list(f->ref, 0) != "none") return "";
+    return fmt::format("a {} card names {} ({}), and the model has none yet: add that first", card.name, f->meaning, f->name);
+}
+
 int Session::openCheck() {
     int errors = 0, warnings = 0;
     std::vector<ProblemEntry> p = problemEntries(doc_, &errors, &warnings);
@@ -167,6 +347,14 @@ bool Session::review() {
 
 bool Session::save() {
     std::string why;
+    if (changedOnDisk(doc_) &&
+        !askYesNo(ui_, fmt::format("{} was changed on disk since treeset read it (by another program?): overwrite it? "
+                                   "(the version on disk is kept as {}.bak)", doc_.path(), doc_.path()),
+                  false, "no: nothing is written and your changes stay here (compare the file, then save again or "
+                         "quit); yes: your version is saved, the one on disk kept as .bak")) {
+        ui_.error(fmt::format("not saved: {} was changed on disk; your changes are kept in this session", doc_.path()));
+        return false;
+    }
     if (!saveDeck(doc_, why)) {
         ui_.error(fmt::format("cannot save {}: {}", doc_.path(), why));
         return false;
@@ -274,8 +462,17 @@ bool Session::command(const std::string& line) {
         ui_.say(errors ? fmt::format("the model has {} error(s)", errors) : "the model is valid");
     } else if (cmd == "ADD") {
         doc_.beginUnit();
-        if (!cardInfo(upper(arg))) ui_.error(fmt::format("no card \"{}\"", arg));
-        else doc_.add(w.askCard(upper(arg)));
+        const CardInfo* info = cardInfo(upper(arg));
+        std::string missing = info ? nothingToRefer(*info, doc_) : "";
+        if (!info) {
+            std::vector<std::string> names;
+            for (const CardInfo& c : catalogue()) names.push_back(c.name);
+            ui_.error(fmt::format("no card \"{}\"{}", arg, didYouMean(arg, names)));
+        } else if (!missing.empty()) {
+            ui_.error(missing);   // its first question would have no answer
+        } else {
+            doc_.add(w.askCard(upper(arg)));
+        }
         w.checkUnit();
     } else if (cmd == "COPY" && isIncluded(arg)) {
         // a card of an INCLUDEd file: a copy of it in the deck, to edit there

@@ -88,8 +88,10 @@ if GNUPLOT=$(command -v gnuplot); then
         [ "$(head -1 "$T/mc/plots/H1.Q1.csv" | tr ',' '\n' | grep -c '^RUN')" -eq 50 -a "$(cat "$T"/scripts/* | grep -c '^unset key')" -ge 1 ]
     check plots "the histogram's counts add up to 50 runs" \
         [ "$(awk -F, 'NR > 2 && NR % 2 == 0 { s += $2 } END { print s }' "$T/mc/plots/H1.Q1.MAX.hist.csv")" -eq 50 ]
+    # gnuplot quotes strings with ' or ", either is fine here
+    scatter_script() { cat "$T"/scripts/* | grep -q 'with points pt 7' && cat "$T"/scripts/* | grep -qE "set xlabel ['\"]Q0['\"]"; }
     check plots "the scatter is drawn with points against the input's name" \
-        sh -c "cat '$T'/scripts/* | grep -q 'with points pt 7' && cat '$T'/scripts/* | grep -q 'set xlabel \"Q0\"'"
+        scatter_script
     # the scatter's points are the manifest's Q0 and summary.csv's H1.Q1.MAX
     want=$(awk -F, 'NR > 1 { printf "%.10g %.10g\n", $3, $6 }' "$T/mc/summary.csv" | sort -g)
     got=$(awk -F, 'NR > 1 { printf "%.10g %.10g\n", $1, $2 }' "$T/mc/plots/H1.Q1.MAX.vs.Q0.csv" | sort -g)
