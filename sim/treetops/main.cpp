@@ -25,6 +25,7 @@
 #include "sim/report.hpp"
 #include "sim/simulate.hpp"
 #include "util/files.hpp"
+#include "campaign.hpp"
 
 extern char** environ;
 
@@ -36,6 +37,7 @@ const char* kUsage =
     "       treetops --plot DECK [-o P]  simulate, then plot every output into P.png (treeplot)\n"
     "       --progress: progress lines on stderr every second even when it is not a terminal;\n"
     "       --quiet: no progress at all\n"
+    "       treetops campaign SUBCOMMAND ...  parameter sweeps and Monte Carlo (treetops campaign --help)\n"
     "       treetops --help | --version\n"
     "PREFIX defaults to the deck's path without its extension.\n";
 
@@ -223,6 +225,7 @@ int runProgram(const std::vector<std::string>& args) {
 }  // namespace
 
 static int programMain(int argc, char** argv) {
+    if (argc > 1 && std::string(argv[1]) == "campaign") return campaignMain(argc, argv);   // manual/campaigns.md
     std::string deckPath, prefix;
     bool check = false, plot = false;
     ProgressMode progressMode = ProgressMode::Auto;
