@@ -9,7 +9,7 @@
 #include "campaign/draws.hpp"
 #include "deck/cards.hpp"
 #include "deck/document.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "dyn/model.hpp"
 #include "model/validate.hpp"
 #include "sim/simulate.hpp"

@@ -9,7 +9,7 @@
 #include "campaign/campaign.hpp"
 #include "campaign/runner.hpp"
 #include "campaign/stats.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "util/files.hpp"
 
 namespace fs = std::filesystem;

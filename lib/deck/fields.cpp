@@ -1,7 +1,7 @@
 #include "deck/fields.hpp"
 #include <cctype>
 #include <fmt/format.h>
-#include "deck/format.hpp"
+#include "util/format.hpp"
 
 namespace tt {
 namespace {

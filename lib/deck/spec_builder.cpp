@@ -11,7 +11,7 @@
 #include "deck/deck.hpp"
 #include "deck/document.hpp"
 #include "deck/fields.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 #include "deck/cards.hpp"
 #include "deck/deck.hpp"
 #include "deck/document.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 
 namespace tt {
 namespace {

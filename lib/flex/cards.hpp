@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
-#include "deck/format.hpp"   // tt::formatReal, the deck writer's number form
+#include "util/format.hpp"   // tt::formatReal, the deck writer's number form
 #include "flex/beam.hpp"
 #include "flex/geometric.hpp"
 #include "model/spec.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <fmt/format.h>
-#include "deck/format.hpp"
+#include "util/format.hpp"
 
 namespace tt {
 

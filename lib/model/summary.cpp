@@ -6,9 +6,11 @@
 #include <ostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <fmt/format.h>
 #include "model/names.hpp"
 #include "model/validate.hpp"
+#include "util/format.hpp"
 
 namespace tt {
 
@@ -205,6 +207,59 @@ void printSummary(const ModelSpec& spec, std::ostream& os) {
     printController(spec, os);
     if (spec.time)
         os << fmt::format("Time: T0 {}  TF {}  PRINTDT {}\n", spec.time->t0, spec.time->tf, spec.time->printdt);
+}
+
+// What is connected to what: sensors, actuators, springs, bushings and the
+// signal connections, one sentence each (after printSummary's tree).
+std::vector<std::string> connectionLines(const ModelSpec& spec) {
+    std::vector<std::string> v{"", "What is connected to what:"};
+    auto at = [](int body, int node) {
+        return body == 0 ? "N node " + std::to_string(node) : "body " + std::to_string(body) + " node " + std::to_string(node);
+    };
+    auto num = [](double x) { return formatReal(x); };
+    for (const SensorSpec& x : spec.sensors) {
+        std::string t = sensorTypeName(x.type);
+        bool dof = t == "TACH" || t == "POT";
+        // The extensions on the sensor (deck reference §9), in the order they act.
+        std::string ext;
+        for (const SLagSpec& e : spec.slag)
+            if (e.sensor == x.id) ext += ", lag " + num(e.tau) + " s" + (e.settled ? " (settled)" : "");
+        for (const SNoiseSpec& e : spec.snoise)
+            if (e.sensor == x.id) ext += ", noise " + num(e.sigma) + " every " + num(e.dt) + " s";
+        for (const SQuantSpec& e : spec.squant)
+            if (e.sensor == x.id) ext += ", quantized to " + num(e.step);
+        v.push_back("  S" + std::to_string(x.id) + " " + t + " measures " +
+                    (dof ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node) : at(x.body, x.node)) + ext);
+    }
+    for (const ActuatorSpec& x : spec.actuators) {
+        std::string t = actuatorTypeName(x.type);
+        std::string ext;
+        for (const JetLogicSpec& e : spec.jetlogic)
+            if (e.actuator == x.id) ext += ", on/off above " + num(e.thresh) + " every " + num(e.period) + " s";
+        v.push_back("  A" + std::to_string(x.id) + " " + t + " drives " +
+                    (t == "TMOTOR" ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node)
+                                   : at(x.body, x.node) + (t == "HYDR" ? " against " + at(x.rbody, x.rnode) : "")) + ext);
+    }
+    for (const BodySpec& b : spec.bodies) {
+        int n = 0;
+        for (const GStiffSpec& g : spec.gstiff) n += g.body == b.id;
+        if (n == 0) continue;
+        bool off = false;
+        for (const GeomStiffSpec& g : spec.geomstif) off = off || (g.body == b.id && !g.on);
+        v.push_back("  body " + std::to_string(b.id) + ": geometric stiffness, " + std::to_string(n) + " GSTIFF entries, " +
+                    (off ? "OFF (GEOMSTIF)" : "on"));
+    }
+    for (const SpringSpec& x : spec.springs)
+        v.push_back("  SPRING " + std::to_string(x.id) + " joins " + at(x.body1, x.node1) + " and " + at(x.body2, x.node2));
+    for (const BushingSpec& x : spec.bushings)
+        v.push_back("  BUSHING " + std::to_string(x.id) + " joins " + at(x.body1, x.node1) + " and " + at(x.body2, x.node2));
+    for (const ConnectSpec& c : spec.connects) {
+        std::ostringstream g;
+        g << c.gain;
+        v.push_back("  " + c.from.text + " -> " + c.to.text + "  (gain " + g.str() + ")");
+    }
+    if (v.size() == 2) v.push_back("  nothing (no sensors, actuators, springs or connections)");
+    return v;
 }
 
 }  // namespace tt

@@ -28,4 +28,10 @@ void validateBuilt(const ModelSpec& spec, Diagnostics& diags);
 // `treetops --check`: bodies, hinges, DOF count NS and the tree drawn as text.
 void printSummary(const ModelSpec& spec, std::ostream& os);
 
+// What is connected to what: one sentence per sensor (with its lag, noise and
+// quantization), actuator (with its jet logic), geometric-stiffness body,
+// SPRING, BUSHING and CONNECT, after a blank line and a heading (treeset's
+// summary screen, below printSummary's tree).
+std::vector<std::string> connectionLines(const ModelSpec& spec);
+
 }  // namespace tt

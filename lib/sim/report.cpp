@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "model/validate.hpp"
 
 namespace tt {

@@ -123,6 +123,13 @@ std::string writeFileAtomic(const std::string& path, const std::string& content,
     return f.commit(options.syncFolder);
 }
 
+std::string outputPrefix(const std::string& deckPath) {
+    const size_t slash = deckPath.find_last_of('/');
+    const size_t dot = deckPath.find_last_of('.');
+    if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) return deckPath.substr(0, dot);
+    return deckPath;
+}
+
 std::string canonicalTarget(const std::string& path) {
     std::error_code ec;
     const std::filesystem::path p(path);

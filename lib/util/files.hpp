@@ -48,6 +48,10 @@ struct AtomicOptions {
 // (naming the file).
 std::string writeFileAtomic(const std::string& path, const std::string& content, const AtomicOptions& options = {});
 
+// The default output prefix of a deck (deck.md §8): its path without the
+// extension of its last component ("runs/a.dat" -> "runs/a", "v1.2/deck" kept).
+std::string outputPrefix(const std::string& deckPath);
+
 // Canonical form of a path whose file may not exist yet (its folder must).
 std::string canonicalTarget(const std::string& path);
 

@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include "core/question.hpp"
 #include "core/wizard.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "flex/cards.hpp"
 #include "flex/geometric.hpp"
 

@@ -1,6 +1,6 @@
 #include "core/catalogue.hpp"
 #include <fmt/format.h>
-#include "deck/format.hpp"
+#include "util/format.hpp"
 
 namespace tt::setup {
 namespace {

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <sstream>
 #include "deck/fields.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "model/names.hpp"
 
 namespace tt::setup {

@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
-#include "deck/format.hpp"
+#include "util/format.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -39,13 +39,6 @@ double progressBar(const std::string& s) {
     if (whole.empty() || whole.size() > 3 || !digits(whole) || (dot != std::string::npos && (tenths.empty() || tenths.size() > 3 || !digits(tenths))))
         return -1;
     return std::atof(num.c_str());
-}
-
-std::string prefixOf(const std::string& deck) {
-    const size_t slash = deck.find_last_of('/');
-    const size_t dot = deck.find_last_of('.');
-    if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) return deck.substr(0, dot);
-    return deck;
 }
 
 // A file's modification time, nullopt when it does not exist.
@@ -114,7 +107,7 @@ bool Run::start(const Document& doc, const std::string& program, std::string& wh
     fs::path deck = fs::absolute(doc.path(), ec);
     fs::path dir = deck.parent_path();
     deckName_ = doc.path();
-    prefix_ = prefixOf(deck.lexically_normal().string());
+    prefix_ = tt::outputPrefix(deck.lexically_normal().string());
     copyName_ = ".treeset-run-" + std::to_string(::getpid()) + ".dat";
     copy_ = (dir / copyName_).string();
     // a new file through a private temporary name: a link planted at the name is replaced, never followed

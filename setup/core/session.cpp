@@ -15,7 +15,7 @@
 #include "core/runner.hpp"
 #include "core/wizard.hpp"
 #include "deck/document.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "util/files.hpp"
 
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include <sstream>
 #include "deck/document.hpp"
 #include "deck/fields.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "ctrl/user_lib.hpp"
 #include "model/names.hpp"
 

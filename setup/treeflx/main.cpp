@@ -17,7 +17,7 @@
 #include <unistd.h>
 #include <fmt/format.h>
 #include "util/guard.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
 #include "util/files.hpp"

@@ -24,7 +24,7 @@
 #include "core/runner.hpp"
 #include "core/session.hpp"
 #include "deck/document.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "model/names.hpp"
 #include "model/validate.hpp"
 
@@ -236,58 +236,6 @@ std::vector<std::string> choicesOf(const Question& q) {
 bool startsWith(const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; }
 
 // --- treetops on a copy of the model ---
-// What is connected to what: sensors, actuators, springs, bushings and the
-// signal connections, one sentence each (after tt::printSummary's tree).
-std::vector<std::string> connections(const tt::ModelSpec& spec) {
-    std::vector<std::string> v{"", "What is connected to what:"};
-    auto at = [](int body, int node) {
-        return body == 0 ? "N node " + std::to_string(node) : "body " + std::to_string(body) + " node " + std::to_string(node);
-    };
-    auto num = [](double x) { return tt::formatReal(x); };
-    for (const tt::SensorSpec& x : spec.sensors) {
-        std::string t = tt::sensorTypeName(x.type);
-        bool dof = t == "TACH" || t == "POT";
-        // The extensions on the sensor (deck reference §9), in the order they act.
-        std::string ext;
-        for (const tt::SLagSpec& e : spec.slag)
-            if (e.sensor == x.id) ext += ", lag " + num(e.tau) + " s" + (e.settled ? " (settled)" : "");
-        for (const tt::SNoiseSpec& e : spec.snoise)
-            if (e.sensor == x.id) ext += ", noise " + num(e.sigma) + " every " + num(e.dt) + " s";
-        for (const tt::SQuantSpec& e : spec.squant)
-            if (e.sensor == x.id) ext += ", quantized to " + num(e.step);
-        v.push_back("  S" + std::to_string(x.id) + " " + t + " measures " +
-                    (dof ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node) : at(x.body, x.node)) + ext);
-    }
-    for (const tt::ActuatorSpec& x : spec.actuators) {
-        std::string t = tt::actuatorTypeName(x.type);
-        std::string ext;
-        for (const tt::JetLogicSpec& e : spec.jetlogic)
-            if (e.actuator == x.id) ext += ", on/off above " + num(e.thresh) + " every " + num(e.period) + " s";
-        v.push_back("  A" + std::to_string(x.id) + " " + t + " drives " +
-                    (t == "TMOTOR" ? "hinge " + std::to_string(x.body) + " DOF " + std::to_string(x.node)
-                                   : at(x.body, x.node) + (t == "HYDR" ? " against " + at(x.rbody, x.rnode) : "")) + ext);
-    }
-    for (const tt::BodySpec& b : spec.bodies) {
-        int n = 0;
-        for (const tt::GStiffSpec& g : spec.gstiff) n += g.body == b.id;
-        if (n == 0) continue;
-        bool off = false;
-        for (const tt::GeomStiffSpec& g : spec.geomstif) off = off || (g.body == b.id && !g.on);
-        v.push_back("  body " + std::to_string(b.id) + ": geometric stiffness, " + std::to_string(n) + " GSTIFF entries, " +
-                    (off ? "OFF (GEOMSTIF)" : "on"));
-    }
-    for (const tt::SpringSpec& x : spec.springs)
-        v.push_back("  SPRING " + std::to_string(x.id) + " joins " + at(x.body1, x.node1) + " and " + at(x.body2, x.node2));
-    for (const tt::BushingSpec& x : spec.bushings)
-        v.push_back("  BUSHING " + std::to_string(x.id) + " joins " + at(x.body1, x.node1) + " and " + at(x.body2, x.node2));
-    for (const tt::ConnectSpec& c : spec.connects) {
-        std::ostringstream g;
-        g << c.gain;
-        v.push_back("  " + c.from.text + " -> " + c.to.text + "  (gain " + g.str() + ")");
-    }
-    if (v.size() == 2) v.push_back("  nothing (no sensors, actuators, springs or connections)");
-    return v;
-}
 
 const char* kKeysCommon = "F1/? help  F2/s save  F3/r run  F4/c check  F5/v summary  F10/q quit";
 
@@ -422,7 +370,7 @@ private:
             std::vector<std::string> v;
             std::istringstream in(os.str());
             for (std::string l; std::getline(in, l);) v.push_back(l);
-            for (const std::string& l : connections(spec)) v.push_back(l);
+            for (const std::string& l : tt::connectionLines(spec)) v.push_back(l);
             pager(title(), "summary", v);
             return true;
         }

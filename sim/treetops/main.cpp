@@ -46,13 +46,6 @@ int usageError(const std::string& what) {
     return 2;
 }
 
-std::string defaultPrefix(const std::string& deck) {
-    const size_t slash = deck.find_last_of('/');
-    const size_t dot = deck.find_last_of('.');
-    if (dot != std::string::npos && (slash == std::string::npos || dot > slash)) return deck.substr(0, dot);
-    return deck;
-}
-
 // Progress on stderr. On a terminal a bar redrawn at every 0.1 % of the run
 // ("\r[#####     ]  12.5%"; treeset's F3 reads it, setup/core/runner); on
 // anything else a line now and then ("treetops: 12.5% done, t = 1.25 s"):
@@ -281,7 +274,7 @@ static int programMain(int argc, char** argv) {
         return 0;
     }
 
-    if (prefix.empty()) prefix = defaultPrefix(deckPath);
+    if (prefix.empty()) prefix = tt::outputPrefix(deckPath);
     const std::string outPath = prefix + ".out", csvPath = prefix + ".csv";
     const std::string linPath = prefix + ".lin", mPath = prefix + ".m";
     // The folder of the outputs must exist and be writable: say so before a long run.

@@ -4,7 +4,7 @@
 #include <doctest/doctest.h>
 #include <cmath>
 #include "deck/fields.hpp"
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include "test_deck_util.hpp"
 
 using namespace tt;

@@ -89,3 +89,12 @@ TEST_CASE("files: a folder that does not exist is named in the error") {
     CHECK(err.find("/no/such/dir/x.dat") != std::string::npos);
     CHECK(err.find("No such file or directory") != std::string::npos);
 }
+
+// deck.md §8: PREFIX defaults to the deck's path without its extension.
+TEST_CASE("files: the default output prefix drops the last component's extension only") {
+    CHECK(tt::outputPrefix("pendulum.dat") == "pendulum");
+    CHECK(tt::outputPrefix("runs/a.b.dat") == "runs/a.b");
+    CHECK(tt::outputPrefix("v1.2/deck") == "v1.2/deck");   // a dot in a folder name is not an extension
+    CHECK(tt::outputPrefix("deck") == "deck");
+    CHECK(tt::outputPrefix("/abs/path/x.dat") == "/abs/path/x");
+}

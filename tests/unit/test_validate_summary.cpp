@@ -88,3 +88,34 @@ TEST_CASE("summary: long hinge DOF lists wrap within 80 columns") {
     for (std::string line; std::getline(lines, line);) CHECK_MESSAGE(line.size() <= 80, line);
     CHECK(os.str().find("NS = 6") != std::string::npos);
 }
+
+// treeset's summary screen (model/summary.cpp connectionLines): one sentence per
+// device and link, written here by hand from the cards.
+TEST_CASE("summary: what is connected to what, one sentence each") {
+    ModelSpec s = pendulum();
+    CHECK(connectionLines(s) == std::vector<std::string>{"", "What is connected to what:",
+                                                        "  nothing (no sensors, actuators, springs or connections)"});
+    SensorSpec gyro;
+    gyro.id = 1; gyro.type = SensorType::RGyro; gyro.body = 1; gyro.node = 2;
+    SensorSpec pot;
+    pot.id = 2; pot.type = SensorType::Pot; pot.body = 1; pot.node = 1;
+    s.sensors = {gyro, pot};
+    SLagSpec lag;
+    lag.sensor = 1; lag.tau = 0.5; lag.settled = true;
+    s.slag.push_back(lag);
+    SQuantSpec q;
+    q.sensor = 1; q.step = 0.01;
+    s.squant.push_back(q);
+    ActuatorSpec motor;
+    motor.id = 3; motor.type = ActuatorType::TMotor; motor.body = 1; motor.node = 1;
+    s.actuators.push_back(motor);
+    SpringSpec k;
+    k.id = 4; k.body1 = 0; k.node1 = 1; k.body2 = 1; k.node2 = 2;
+    s.springs.push_back(k);
+    const std::vector<std::string> want{"", "What is connected to what:",
+                                        "  S1 RGYRO measures body 1 node 2, lag 0.5 s (settled), quantized to 0.01",
+                                        "  S2 POT measures hinge 1 DOF 1",
+                                        "  A3 TMOTOR drives hinge 1 DOF 1",
+                                        "  SPRING 4 joins N node 1 and body 1 node 2"};
+    CHECK(connectionLines(s) == want);
+}

@@ -1,4 +1,4 @@
-#include "deck/format.hpp"
+#include "util/format.hpp"
 #include <cctype>
 #include <cerrno>
 #include <charconv>
