@@ -13,7 +13,11 @@ JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 PKGS      := gsl fmt ncursesw formw menuw
 PKG_CFLAGS := $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+# Release builds drop assertions (Eigen's bounds checks cost in the right-hand
+# side); sanitizer builds (check-asan) keep them.
+NDEBUG    ?= $(if $(SAN),,-DNDEBUG)
 CXXFLAGS  ?= $(OPT) -g
+CXXFLAGS  += $(NDEBUG)
 CXXFLAGS  += -std=c++20 -Wall -Wextra -MMD -MP $(SAN) -Ilib -Isetup -isystem /usr/include/eigen3 $(PKG_CFLAGS)
 LDFLAGS   += $(SAN) -rdynamic
 LDLIBS    += $(PKG_LIBS) -ldl

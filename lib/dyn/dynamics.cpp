@@ -10,11 +10,18 @@ Workspace::Workspace(const Model& m)
     for (size_t k = 0; k < m.bodies.size(); ++k) {
         const Body& b = m.bodies[k];
         if (b.type != BodyType::Flex) continue;
-        bodies[k].nodes.resize(b.nodes.size());
-        for (NodeKin& n : bodies[k].nodes) {
+        BodyKin& bk = bodies[k];
+        bk.nodes.resize(b.nodes.size());
+        for (NodeKin& n : bk.nodes) {
             n.S = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, b.nmodes);
             n.G = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, b.nmodes);
         }
+        bk.active.reserve(b.nodes.size());
+        bk.isActive.assign(b.nodes.size(), 0);
+        bk.E.assign(b.nmodes, Matrix3d::Zero());
+        bk.Gown = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, b.nmodes);
+        bk.Gsum = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, b.nmodes);
+        bk.fown = Eigen::VectorXd::Zero(b.nmodes);
     }
     M.setZero();
     f.setZero();
@@ -44,11 +51,60 @@ DofMotion dofMotion(const Model& m, const HingeDof& d, double t, const double* q
 
 namespace {
 
-// Frame of node `n` of body k, from the body frame (rigid) or the node kinematics (flex).
+bool integralForm(const Model& m, const Body& b) {
+    return b.type == BodyType::Flex && !m.flexByNodes;
+}
+
+// Deformed frame of a FLEX node from its body frame: u = Φη, R(θ), θ = Ψη (spec §2).
+// Also gives θ, T(θ) and the rotation rate θ̇ for the modal columns.
+FrameKin flexNodeFrame(const Body& b, const FrameKin& f, const Node& node, const double* q, const double* u,
+                       Vector3d& theta, Matrix3d& T, Vector3d& rhoB) {
+    Vector3d thetaD = Vector3d::Zero(), vrelB = Vector3d::Zero();
+    rhoB = node.r;
+    theta.setZero();
+    if (node.moves)
+        for (int l = 0; l < b.nmodes; ++l) {
+            const double eta = q[b.etaQ + l], etad = u[b.etaU + l];
+            rhoB += node.phi.col(l) * eta;
+            theta += node.psi.col(l) * eta;
+            thetaD += node.psi.col(l) * etad;
+            vrelB += node.phi.col(l) * etad;
+        }
+    T = rotationRate(theta);
+    const Vector3d rho = f.R * rhoB;
+    const Vector3d wrel = f.R * (T * thetaD);
+    const Vector3d vrel = f.R * vrelB;
+    FrameKin nf;
+    nf.R = f.R * rotationVector(theta);
+    nf.p = f.p + rho;
+    nf.w = f.w + wrel;
+    nf.v = f.v + f.w.cross(rho) + vrel;
+    nf.alphaB = f.alphaB + f.w.cross(wrel) + f.R * rotationRateDot(theta, thetaD, thetaD);
+    nf.aB = f.aB + f.alphaB.cross(rho) + f.w.cross(f.w.cross(rho)) + 2 * f.w.cross(vrel);
+    return nf;
+}
+
+// Frame of node `n` of body k, from the body frame (rigid) or the node kinematics
+// (flex; computed here for a node the integral form left out).
 FrameKin bodyNodeFrame(const Model& m, const Workspace& ws, int k, int n) {
     const Body& b = m.bodies[k];
     const BodyKin& bk = ws.bodies[k];
-    if (b.type == BodyType::Flex) return bk.nodes[n].f;
+    if (b.type == BodyType::Flex) {
+        if (!integralForm(m, b) || bk.isActive[n]) return bk.nodes[n].f;
+        Vector3d theta, rhoB;
+        Matrix3d T;
+        const Node& node = b.nodes[n];
+        FrameKin nf = flexNodeFrame(b, bk.f, node, ws.q, ws.u, theta, T, rhoB);
+        // acceleration due to u̇ as accelerations() would give it (sensors read it)
+        nf.AJ = bk.f.AJ;
+        for (int l = 0; l < b.nmodes; ++l) {
+            const Vector3d wc = bk.f.R * (T * node.psi.col(l));
+            Vector6d S;
+            S << wc, bk.f.R * node.phi.col(l) + nf.p.cross(wc);
+            nf.AJ += S * ws.udot(b.etaU + l);
+        }
+        return nf;
+    }
     FrameKin f = bk.f;
     const Vector3d rho = bk.f.R * b.nodes[n].r;
     f.p = bk.f.p + rho;
@@ -148,44 +204,76 @@ void hingeKinematics(const Model& m, int k, double t, const double* q, const dou
     }
 }
 
-// Nodes of a FLEX body: deformed position u = Φη, rotation R(θ), θ = Ψη (spec §2).
-void nodeKinematics(const Model& m, int k, const double* q, const double* u, Workspace& ws) {
+// Kinematics and modal columns of one node (Eq. 28, with the finite-rotation rate matrix T).
+void oneNodeKinematics(const Body& b, const FrameKin& f, int n, const double* q, const double* u, NodeKin& nk,
+                       double& deflection) {
+    const Node& node = b.nodes[n];
+    Vector3d rhoB;
+    nk.f = flexNodeFrame(b, f, node, q, u, nk.theta, nk.T, rhoB);
+    deflection = (rhoB - node.r).norm();
+    for (int l = 0; l < b.nmodes; ++l) {
+        const Vector3d wc = f.R * (nk.T * node.psi.col(l));
+        const Vector3d vc = f.R * node.phi.col(l);
+        nk.S.col(l) << wc, vc + nk.f.p.cross(wc);
+    }
+}
+
+// The reference form: every node of a FLEX body.
+void allNodeKinematics(const Model& m, int k, const double* q, const double* u, Workspace& ws) {
     const Body& b = m.bodies[k];
     BodyKin& bk = ws.bodies[k];
-    const FrameKin& f = bk.f;
-    const int nm = b.nmodes;
     bk.maxDeflection = 0;
     for (size_t n = 0; n < b.nodes.size(); ++n) {
-        const Node& node = b.nodes[n];
-        NodeKin& nk = bk.nodes[n];
-        Vector3d rhoB = node.r, thetaD = Vector3d::Zero(), vrelB = Vector3d::Zero();
-        nk.theta.setZero();
-        for (int l = 0; l < nm; ++l) {
-            const double eta = q[b.etaQ + l], etad = u[b.etaU + l];
-            rhoB += node.phi.col(l) * eta;
-            nk.theta += node.psi.col(l) * eta;
-            thetaD += node.psi.col(l) * etad;
-            vrelB += node.phi.col(l) * etad;
-        }
-        bk.maxDeflection = std::max(bk.maxDeflection, (rhoB - node.r).norm());
-        nk.T = rotationRate(nk.theta);
-        const Vector3d rho = f.R * rhoB;
-        const Vector3d wrel = f.R * (nk.T * thetaD);
-        const Vector3d vrel = f.R * vrelB;
-        FrameKin& nf = nk.f;
-        nf.R = f.R * rotationVector(nk.theta);
-        nf.p = f.p + rho;
-        nf.w = f.w + wrel;
-        nf.v = f.v + f.w.cross(rho) + vrel;
-        nf.alphaB = f.alphaB + f.w.cross(wrel) + f.R * rotationRateDot(nk.theta, thetaD, thetaD);
-        nf.aB = f.aB + f.alphaB.cross(rho) + f.w.cross(f.w.cross(rho)) + 2 * f.w.cross(vrel);
-        // Modal columns (Eq. 28, with the finite-rotation rate matrix T).
-        for (int l = 0; l < nm; ++l) {
-            const Vector3d wc = f.R * (nk.T * node.psi.col(l));
-            const Vector3d vc = f.R * node.phi.col(l);
-            nk.S.col(l) << wc, vc + nf.p.cross(wc);
-        }
+        double d = 0;
+        oneNodeKinematics(b, bk.f, static_cast<int>(n), q, u, bk.nodes[n], d);
+        bk.maxDeflection = std::max(bk.maxDeflection, d);
     }
+}
+
+void activateNode(const Model& m, Workspace& ws, int k, int n) {
+    BodyKin& bk = ws.bodies[k];
+    double d = 0;
+    oneNodeKinematics(m.bodies[k], bk.f, n, ws.q, ws.u, bk.nodes[n], d);
+    bk.isActive[n] = 1;
+    bk.active.push_back(n);   // within the capacity reserved in Workspace
+}
+
+// Largest elastic displacement: the bound phiMax |η| while it is ≤ the size
+// (all the run checks need), the exact maximum otherwise.
+double deflectionMeasure(const Body& b, const double* q) {
+    const double bound = b.integrals.phiMax * Eigen::Map<const Eigen::VectorXd>(q + b.etaQ, b.nmodes).norm();
+    if (bound <= b.size) return bound;
+    double d = 0;
+    for (const Node& node : b.nodes) {
+        Vector3d x = Vector3d::Zero();
+        for (int l = 0; l < b.nmodes; ++l) x += node.phi.col(l) * q[b.etaQ + l];
+        d = std::max(d, x.norm());
+    }
+    return d;
+}
+
+// The integral form: the point masses' η-dependent moments (b_k), and the
+// kinematics of the nodes that carry something.
+void integralKinematics(const Model& m, int k, const double* q, Workspace& ws) {
+    const Body& b = m.bodies[k];
+    const PointMassIntegrals& g = b.integrals;
+    BodyKin& bk = ws.bodies[k];
+    const int nm = b.nmodes;
+    for (int n : bk.active) bk.isActive[n] = 0;
+    bk.active.clear();
+    for (int n : b.kinNodes) activateNode(m, ws, k, n);
+    bk.maxDeflection = deflectionMeasure(b, q);
+    // c = Σ m p = c0 + C1 η;  E_l = Σ m p φ_lᵀ = B_lᵀ + Σ_k η_k D_kl;  P2 = Σ m p pᵀ = P0 + Σ_l η_l (B_l + E_l)
+    bk.cEta = g.c0;
+    bk.P2 = g.P0;
+    for (int l = 0; l < nm; ++l) {
+        const double eta = q[b.etaQ + l];
+        bk.cEta += g.C1.col(l) * eta;
+        Matrix3d E = g.B[l].transpose();
+        for (int j = 0; j < nm; ++j) E += q[b.etaQ + j] * g.D[j * nm + l];
+        bk.E[l] = E;
+    }
+    for (int l = 0; l < nm; ++l) bk.P2 += q[b.etaQ + l] * (g.B[l] + bk.E[l]);
 }
 
 void wheelKinematics(const Model& m, const double* u, Workspace& ws) {
@@ -204,6 +292,60 @@ void wheelKinematics(const Model& m, const double* u, Workspace& ws) {
     }
 }
 
+// Σ m p × φ from E = Σ m p φᵀ.
+Vector3d crossOf(const Matrix3d& E) {
+    return {E(1, 2) - E(2, 1), E(2, 0) - E(0, 2), E(0, 1) - E(1, 0)};
+}
+
+// The point masses of FLEX body k from its integrals (derived here, node by node
+// sums Σ m_n (…) of the reference form, with p = r + Φη, v = Φη̇ in b_k):
+//   inertia about o    Q = Σ m x xᵀ, x = h + R p:  [tr Q·1 − Q, [s×]; −[s×], m 1]
+//   bias acceleration  a_n = a_h + α × p + ω × (ω × p) + 2 ω × v
+//   force   Σ m a_n   = m a_h + α × c + ω × (ω × c) + 2 ω × ċ
+//   moment  Σ m p × a_n = c × a_h + J α + ω × J ω + 2 (ω tr V − V ω),  J = tr P2·1 − P2,  V = Σ m v pᵀ
+//   modal column l     (Σ m p × φ_l, Σ m φ_l),  modal bias  Σ m φ_l · a_n
+//     = C1_l·a_h + α·(Σ m p × φ_l) + ωᵀ E_l ω − |ω|² tr E_l + 2 ω · Σ_k η̇_k H_kl.
+// Exact for point masses: these terms are at most quadratic in η.
+void pointMassInertia(const Model& m, int k, Workspace& ws) {
+    const Body& b = m.bodies[k];
+    const PointMassIntegrals& g = b.integrals;
+    BodyKin& bk = ws.bodies[k];
+    const FrameKin& f = bk.f;
+    const int nm = b.nmodes;
+    const double* etad = ws.u + b.etaU;
+    const Matrix3d Rt = f.R.transpose();
+    const Vector3d w = Rt * f.w, al = Rt * f.alphaB, a = Rt * f.aB;
+    const Vector3d& c = bk.cEta;
+    Vector3d cd = Vector3d::Zero();
+    Matrix3d V = Matrix3d::Zero();
+    for (int l = 0; l < nm; ++l) {
+        cd += g.C1.col(l) * etad[l];
+        V += etad[l] * bk.E[l].transpose();
+    }
+    const Matrix3d J = bk.P2.trace() * Matrix3d::Identity() - bk.P2;
+    const Vector3d rc = f.R * c;
+    const Vector3d sm = g.mass * f.p + rc;
+    const Matrix3d Q = g.mass * f.p * f.p.transpose() + f.p * rc.transpose() + rc * f.p.transpose() +
+                       f.R * bk.P2 * Rt;
+    bk.Iown.topLeftCorner<3, 3>() = Q.trace() * Matrix3d::Identity() - Q;
+    bk.Iown.topRightCorner<3, 3>() = skew(sm);
+    bk.Iown.bottomLeftCorner<3, 3>() = -skew(sm);
+    bk.Iown.bottomRightCorner<3, 3>() = g.mass * Matrix3d::Identity();
+    const Vector3d Fb = g.mass * a + al.cross(c) + w.cross(w.cross(c)) + 2 * w.cross(cd);
+    const Vector3d Mb = c.cross(a) + J * al + w.cross(J * w) + 2 * (w * V.trace() - V * w);
+    const Vector3d F = f.R * Fb;
+    bk.Wown << f.p.cross(F) + f.R * Mb, F;
+    for (int l = 0; l < nm; ++l) {
+        const Matrix3d& E = bk.E[l];
+        const Vector3d pxphi = crossOf(E);
+        const Vector3d fl = f.R * g.C1.col(l);
+        bk.Gown.col(l) << f.p.cross(fl) + f.R * pxphi, fl;
+        Vector3d h = Vector3d::Zero();
+        for (int j = 0; j < nm; ++j) h += etad[j] * g.H[j * nm + l];
+        bk.fown(l) = g.C1.col(l).dot(a) + al.dot(pxphi) + w.dot(E * w) - w.squaredNorm() * E.trace() + 2 * w.dot(h);
+    }
+}
+
 // Inertial wrench (at bias accelerations) and spatial inertia of each mass element.
 void elementInertia(const Model& m, Workspace& ws) {
     for (size_t k = 0; k < m.bodies.size(); ++k) {
@@ -217,6 +359,19 @@ void elementInertia(const Model& m, Workspace& ws) {
             const Vector3d ac = f.aB + f.alphaB.cross(rc) + f.w.cross(f.w.cross(rc));
             bk.Iself = spatialInertia(b.mass, c, Ic);
             bk.Wself = wrenchAt(c, b.mass * ac, Ic * f.alphaB + f.w.cross(Ic * f.w));
+        } else if (integralForm(m, b)) {
+            bk.Iself.setZero();
+            bk.Wself.setZero();
+            pointMassInertia(m, static_cast<int>(k), ws);
+            // the carrying nodes: rotary inertia only (their mass is in the integrals)
+            for (int n : bk.active) {
+                NodeKin& nk = bk.nodes[n];
+                const FrameKin& nf = nk.f;
+                const Matrix3d J = nf.R * b.nodes[n].J * nf.R.transpose();
+                nk.Ic = spatialInertia(0, nf.p, J);
+                nk.W << J * nf.alphaB + nf.w.cross(J * nf.w), Vector3d::Zero();
+                nk.Wapplied.setZero();
+            }
         } else {
             bk.Iself.setZero();
             bk.Wself.setZero();
@@ -267,6 +422,14 @@ void applyWrench(const Model& m, Workspace& ws, const NodeRef& r, const Vector6d
     if (m.bodies[r.body].type == BodyType::Rigid) {
         bk.Wself -= w;
     } else {
+        // a load at a node the integral form left out (an actuator): its kinematics now
+        if (integralForm(m, m.bodies[r.body]) && !bk.isActive[r.node]) {
+            activateNode(m, ws, r.body, r.node);
+            NodeKin& nk = bk.nodes[r.node];
+            nk.Ic.setZero();   // not in kinNodes: no rotary inertia
+            nk.W.setZero();
+            nk.Wapplied.setZero();
+        }
         bk.nodes[r.node].W -= w;
         bk.nodes[r.node].Wapplied += w;
     }
@@ -279,7 +442,8 @@ void kinematics(const Model& m, double t, const double* q, const double* u, Work
     ws.origin = referencePoint(m, t, q, u, ws.side);
     for (int k : m.order) {
         hingeKinematics(m, k, t, q, u, ws);
-        if (m.bodies[k].type == BodyType::Flex) nodeKinematics(m, k, q, u, ws);
+        if (integralForm(m, m.bodies[k])) integralKinematics(m, k, q, ws);
+        else if (m.bodies[k].type == BodyType::Flex) allNodeKinematics(m, k, q, u, ws);
     }
     wheelKinematics(m, u, ws);
     elementInertia(m, ws);
@@ -295,6 +459,12 @@ void gravityForces(const Model& m, Workspace& ws) {
         if (b.type == BodyType::Rigid) {
             const Vector3d c = bk.f.p + bk.f.R * b.cm;
             bk.Wself -= wrenchAt(c, b.mass * m.gravity, Vector3d::Zero());
+        } else if (integralForm(m, b)) {
+            // Σ m_n g at x_n: m g at the first moment s = m h + R c
+            const Vector3d sm = b.integrals.mass * bk.f.p + bk.f.R * bk.cEta;
+            bk.Wown -= wrenchAt(Vector3d::Zero(), b.integrals.mass * m.gravity, Vector3d::Zero());
+            bk.Wown.head<3>() -= sm.cross(m.gravity);
+            bk.fown.noalias() -= b.integrals.C1.transpose() * (bk.f.R.transpose() * m.gravity);
         } else {
             for (size_t n = 0; n < b.nodes.size(); ++n)
                 bk.nodes[n].W -= wrenchAt(bk.nodes[n].f.p, b.nodes[n].mass * m.gravity, Vector3d::Zero());
@@ -392,11 +562,20 @@ void compositeInertia(const Model& m, Workspace& ws) {
                 nk.Ic += ws.bodies[c].Ic;
                 nk.W += ws.bodies[c].W;
             }
-            bk.Ic.setZero();
-            bk.W.setZero();
-            for (const NodeKin& nk : bk.nodes) {
-                bk.Ic += nk.Ic;
-                bk.W += nk.W;
+            if (integralForm(m, b)) {
+                bk.Ic = bk.Iown;
+                bk.W = bk.Wown;
+                for (int n : bk.active) {
+                    bk.Ic += bk.nodes[n].Ic;
+                    bk.W += bk.nodes[n].W;
+                }
+            } else {
+                bk.Ic.setZero();
+                bk.W.setZero();
+                for (const NodeKin& nk : bk.nodes) {
+                    bk.Ic += nk.Ic;
+                    bk.W += nk.W;
+                }
             }
         }
     }
@@ -446,14 +625,26 @@ void massMatrix(const Model& m, Workspace& ws) {
         // Modal DOFs: node n contributes its column with its own composite inertia.
         if (b.type == BodyType::Flex && b.nmodes > 0) {
             const int nm = b.nmodes;
-            ws.M.block(b.etaU, b.etaU, nm, nm).setZero();
-            Eigen::Matrix<double, 6, Eigen::Dynamic>& Fsum = bk.nodes[0].G;  // reuse below
-            for (size_t n = 0; n < bk.nodes.size(); ++n) {
-                NodeKin& nk = bk.nodes[n];
-                nk.G.noalias() = nk.Ic * nk.S;
-                ws.M.block(b.etaU, b.etaU, nm, nm).noalias() += nk.S.transpose() * nk.G;
+            Eigen::Matrix<double, 6, Eigen::Dynamic>& Fsum = bk.Gsum;
+            if (integralForm(m, b)) {
+                ws.M.block(b.etaU, b.etaU, nm, nm) = b.integrals.Mtrans;
+                Fsum = bk.Gown;
+                for (int n : bk.active) {
+                    NodeKin& nk = bk.nodes[n];
+                    nk.G.noalias() = nk.Ic * nk.S;
+                    ws.M.block(b.etaU, b.etaU, nm, nm).noalias() += nk.S.transpose() * nk.G;
+                    Fsum += nk.G;
+                }
+            } else {
+                ws.M.block(b.etaU, b.etaU, nm, nm).setZero();
+                Fsum.setZero();
+                for (size_t n = 0; n < bk.nodes.size(); ++n) {
+                    NodeKin& nk = bk.nodes[n];
+                    nk.G.noalias() = nk.Ic * nk.S;
+                    ws.M.block(b.etaU, b.etaU, nm, nm).noalias() += nk.S.transpose() * nk.G;
+                    Fsum += nk.G;
+                }
             }
-            for (size_t n = 1; n < bk.nodes.size(); ++n) Fsum += bk.nodes[n].G;
             for (int l = 0; l < nm; ++l) {
                 const Vector6d F = Fsum.col(l);
                 for (int i = 0; i < bk.nS; ++i) {
@@ -494,7 +685,12 @@ void generalizedForces(const Model& m, Workspace& ws) {
             for (int l = 0; l < nm; ++l) {
                 const double damping = b.Cmodal.row(l).dot(etad);
                 double s = -b.Kmodal.row(l).dot(eta) - damping;
-                for (const NodeKin& nk : bk.nodes) s -= nk.S.col(l).dot(nk.W);
+                if (integralForm(m, b)) {
+                    s -= bk.fown(l);
+                    for (int n : bk.active) s -= bk.nodes[n].S.col(l).dot(bk.nodes[n].W);
+                } else {
+                    for (const NodeKin& nk : bk.nodes) s -= nk.S.col(l).dot(nk.W);
+                }
                 ws.f(b.etaU + l) = s;
                 ws.dampingPower -= etad(l) * damping;
             }
@@ -528,11 +724,15 @@ void accelerations(const Model& m, Workspace& ws) {
         for (int i = 0; i < bk.nS; ++i)
             if (bk.uOf[i] >= 0) A += bk.S.col(i) * ws.udot(bk.uOf[i]);
         bk.f.AJ = A;
-        if (b.type == BodyType::Flex)
-            for (NodeKin& nk : bk.nodes) {
-                nk.f.AJ = A;
-                for (int l = 0; l < b.nmodes; ++l) nk.f.AJ += nk.S.col(l) * ws.udot(b.etaU + l);
-            }
+        auto nodeAcceleration = [&](NodeKin& nk) {
+            nk.f.AJ = A;
+            for (int l = 0; l < b.nmodes; ++l) nk.f.AJ += nk.S.col(l) * ws.udot(b.etaU + l);
+        };
+        if (integralForm(m, b)) {
+            for (int n : bk.active) nodeAcceleration(bk.nodes[n]);
+        } else if (b.type == BodyType::Flex) {
+            for (NodeKin& nk : bk.nodes) nodeAcceleration(nk);
+        }
     }
 }
 
@@ -548,7 +748,13 @@ void subtreeWrenches(const Model& m, Workspace& ws) {
             for (int c : b.children) bk.Wfull += ws.bodies[c].Wfull - ws.bodies[c].W;
         } else {
             bk.Wfull = bk.W;
-            for (NodeKin& nk : bk.nodes) bk.Wfull += nk.Ic * nk.f.AJ;
+            if (integralForm(m, b)) {
+                bk.Wfull += bk.Iown * bk.f.AJ;
+                for (int l = 0; l < b.nmodes; ++l) bk.Wfull += bk.Gown.col(l) * ws.udot(b.etaU + l);
+                for (int n : bk.active) bk.Wfull += bk.nodes[n].Ic * bk.nodes[n].f.AJ;
+            } else {
+                for (NodeKin& nk : bk.nodes) bk.Wfull += nk.Ic * nk.f.AJ;
+            }
             // nk.Ic holds the children's composites too: take their own sums instead
             for (int c : b.children) {
                 const NodeKin& nk = bk.nodes[m.bodies[c].pnode];
@@ -728,7 +934,7 @@ double kineticEnergy(const Model& m, const Workspace& ws) {
             T += 0.5 * b.mass * vc.squaredNorm() + 0.5 * bk.f.w.dot(Ic * bk.f.w);
         } else {
             for (size_t n = 0; n < b.nodes.size(); ++n) {
-                const FrameKin& nf = bk.nodes[n].f;
+                const FrameKin nf = bodyNodeFrame(m, ws, static_cast<int>(k), static_cast<int>(n));
                 const Matrix3d J = nf.R * b.nodes[n].J * nf.R.transpose();
                 T += 0.5 * b.nodes[n].mass * nf.v.squaredNorm() + 0.5 * nf.w.dot(J * nf.w);
             }
@@ -754,7 +960,8 @@ double potentialEnergy(const Model& m, const Workspace& ws) {
             V -= b.mass * (m.gravity.dot(bk.f.p + bk.f.R * b.cm) + go);
         } else {
             for (size_t n = 0; n < b.nodes.size(); ++n)
-                V -= b.nodes[n].mass * (m.gravity.dot(bk.nodes[n].f.p) + go);
+                V -= b.nodes[n].mass *
+                     (m.gravity.dot(bodyNodeFrame(m, ws, static_cast<int>(k), static_cast<int>(n)).p) + go);
         }
         const int nr = static_cast<int>(b.rot.size());
         for (int i = 0; i < nr + static_cast<int>(b.tran.size()); ++i) {
@@ -790,7 +997,7 @@ Vector3d angularMomentum(const Model& m, const Workspace& ws) {
             H += c.cross(b.mass * vc) + Ic * bk.f.w;
         } else {
             for (size_t n = 0; n < b.nodes.size(); ++n) {
-                const FrameKin& nf = bk.nodes[n].f;
+                const FrameKin nf = bodyNodeFrame(m, ws, static_cast<int>(k), static_cast<int>(n));
                 const Matrix3d J = nf.R * b.nodes[n].J * nf.R.transpose();
                 H += nf.p.cross(b.nodes[n].mass * nf.v) + J * nf.w;
             }
@@ -812,7 +1019,8 @@ Vector3d linearMomentum(const Model& m, const Workspace& ws) {
         if (b.type == BodyType::Rigid) {
             P += b.mass * (bk.f.v + bk.f.w.cross(bk.f.R * b.cm));
         } else {
-            for (size_t n = 0; n < b.nodes.size(); ++n) P += b.nodes[n].mass * bk.nodes[n].f.v;
+            for (size_t n = 0; n < b.nodes.size(); ++n)
+                P += b.nodes[n].mass * bodyNodeFrame(m, ws, static_cast<int>(k), static_cast<int>(n)).v;
         }
     }
     return P;

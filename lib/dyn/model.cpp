@@ -117,6 +117,59 @@ void buildModes(const ModelSpec& spec, Body& b, Diagnostics& diags) {
         }
 }
 
+// The point-mass integrals of a FLEX body (PointMassIntegrals), once per Model.
+void buildIntegrals(Body& b) {
+    const int nm = b.nmodes;
+    PointMassIntegrals& g = b.integrals;
+    g.C1 = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nm);
+    g.B.assign(nm, Matrix3d::Zero());
+    g.D.assign(static_cast<size_t>(nm) * nm, Matrix3d::Zero());
+    g.H.assign(static_cast<size_t>(nm) * nm, Vector3d::Zero());
+    g.Mtrans = Eigen::MatrixXd::Zero(nm, nm);
+    for (const Node& n : b.nodes) {
+        g.mass += n.mass;
+        g.c0 += n.mass * n.r;
+        g.P0 += n.mass * n.r * n.r.transpose();
+        g.phiMax = std::max(g.phiMax, n.phi.norm());
+        if (n.mass == 0) continue;
+        for (int l = 0; l < nm; ++l) {
+            g.C1.col(l) += n.mass * n.phi.col(l);
+            g.B[l] += n.mass * n.phi.col(l) * n.r.transpose();
+            for (int k = 0; k < nm; ++k) {
+                g.D[l * nm + k] += n.mass * n.phi.col(l) * n.phi.col(k).transpose();
+                g.H[l * nm + k] += n.mass * n.phi.col(l).cross(n.phi.col(k));
+            }
+        }
+    }
+    for (int l = 0; l < nm; ++l)
+        for (int k = 0; k < nm; ++k) g.Mtrans(l, k) = g.D[l * nm + k].trace();
+}
+
+// Nodes of FLEX bodies whose kinematics every evaluation needs (Body::kinNodes).
+void markKinematicNodes(Model& m) {
+    std::vector<std::vector<char>> mark(m.bodies.size());
+    for (size_t k = 0; k < m.bodies.size(); ++k) mark[k].assign(m.bodies[k].nodes.size(), 0);
+    auto use = [&](const NodeRef& r) {
+        if (r.body >= 0 && r.node >= 0) mark[r.body][r.node] = 1;
+    };
+    for (size_t k = 0; k < m.bodies.size(); ++k) {
+        const Body& b = m.bodies[k];
+        if (b.parent >= 0) use({b.parent, b.pnode});
+        for (size_t n = 0; n < b.nodes.size(); ++n)
+            if (!b.nodes[n].J.isZero(0)) mark[k][n] = 1;
+        for (const Body::GsNode& gn : b.gsNodes) mark[k][gn.node] = 1;
+    }
+    for (const Wheel& w : m.wheels) use({w.body, w.node});
+    for (const SpringElem& e : m.springs) { use(e.a); use(e.b); }
+    for (const BushingElem& e : m.bushings) { use(e.a); use(e.b); }
+    for (size_t k = 0; k < m.bodies.size(); ++k) {
+        Body& b = m.bodies[k];
+        if (b.type != BodyType::Flex) continue;
+        for (size_t n = 0; n < b.nodes.size(); ++n)
+            if (mark[k][n]) b.kinNodes.push_back(static_cast<int>(n));
+    }
+}
+
 // GSTIFF entries (I, J) = (J, I); GEOMSTIF OFF leaves the body conventional.
 void buildGeometricStiffness(const ModelSpec& spec, Body& b) {
     const int nm = b.nmodes;
@@ -292,6 +345,7 @@ Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
     for (Body& b : m.bodies) {
         if (b.type == BodyType::Flex) {
             buildModes(spec, b, diags);
+            buildIntegrals(b);
             buildGeometricStiffness(spec, b);
         } else {
             for (Node& n : b.nodes) {
@@ -367,6 +421,7 @@ Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
         e.cr = vec(s.cr);
         m.bushings.push_back(e);
     }
+    markKinematicNodes(m);
     if (spec.gravity) m.gravity = vec(spec.gravity->g);
     layoutDofs(m);
     // Geometric stiffness: its loads depend on u̇ when a free speed moves the body

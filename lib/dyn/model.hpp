@@ -48,6 +48,23 @@ struct Wheel {
     double omega0 = 0;
 };
 
+// Time-invariant integrals of the point masses m_n of a FLEX body (b_k
+// components; paper Eqs. 16–22 in the invariant form, see manual/theory.md):
+// with p_n = r_n + Φ_n η, every point-mass term of the equations of motion is a
+// polynomial of degree ≤ 2 in η built from these, so its cost is O(modes²) and
+// does not depend on the number of nodes. Rotary node inertia is not in them.
+struct PointMassIntegrals {
+    double mass = 0;                             // Σ m
+    Vector3d c0 = Vector3d::Zero();              // Σ m r
+    Matrix3d P0 = Matrix3d::Zero();              // Σ m r rᵀ
+    Eigen::Matrix<double, 3, Eigen::Dynamic> C1; // column l: Σ m φ_l
+    std::vector<Matrix3d> B;                     // B_l = Σ m φ_l rᵀ
+    std::vector<Matrix3d> D;                     // D_lk = Σ m φ_l φ_kᵀ, index l·nm + k
+    std::vector<Vector3d> H;                     // H_kl = Σ m φ_k × φ_l, index k·nm + l
+    Eigen::MatrixXd Mtrans;                      // Σ m φ_lᵀ φ_k = tr D_lk
+    double phiMax = 0;                           // max_n ‖Φ_n‖_F: |Φ_n η| ≤ phiMax |η|
+};
+
 struct Body {
     int id = 0;
     BodyType type = BodyType::Rigid;
@@ -82,6 +99,11 @@ struct Body {
     std::vector<GsNode> gsNodes;
     std::vector<int> wheels;             // indices into Model::wheels
     std::vector<int> children;           // body indices
+    // FLEX, integral form: the point masses as integrals, and the nodes whose
+    // kinematics every evaluation needs (rotary inertia, child hinge, wheel,
+    // SPRING/BUSHING end, GSTIFF point load). Others are computed on demand.
+    PointMassIntegrals integrals;
+    std::vector<int> kinNodes;
     int nodeIndex(int nodeId) const;     // -1 when absent
     // DOF i of the hinge (1-based: rotations, then translations); nullptr when absent.
     const HingeDof* dof(int i) const {
@@ -122,6 +144,8 @@ struct Model {
     std::vector<int> funcIds;
     Vector3d gravity = Vector3d::Zero();
     bool hasPrescribed = false;
+    // FLEX bodies node by node (the reference form) instead of by modal integrals.
+    bool flexByNodes = false;
     bool hasGeomStiff = false;           // some body has its geometric stiffness on
     // The load coefficients depend on u̇ (a free DOF inboard of a body with geometric
     // stiffness, or loads at its nodes): the solve iterates (see geometricStiffness).

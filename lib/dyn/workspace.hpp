@@ -45,7 +45,21 @@ struct BodyKin {
     Vector6d Wself = Vector6d::Zero();   // own inertial wrench at bias accelerations
     Vector3d rho = Vector3d::Zero();     // rotation of P to b_k (scratch)
     std::vector<NodeKin> nodes;          // FLEX bodies only
-    double maxDeflection = 0;            // FLEX: largest elastic displacement |Φη| of a node
+    // FLEX, integral form: nodes with kinematics this evaluation (capacity: all
+    // nodes, so adding one never allocates) and the point masses' terms:
+    std::vector<int> active;
+    std::vector<char> isActive;
+    Vector3d cEta = Vector3d::Zero();    // Σ m p (b_k)
+    Matrix3d P2 = Matrix3d::Zero();      // Σ m p pᵀ (b_k)
+    std::vector<Matrix3d> E;             // E_l = Σ m p φ_lᵀ (b_k)
+    Matrix6d Iown = Matrix6d::Zero();    // spatial inertia of the point masses
+    Vector6d Wown = Vector6d::Zero();    // their bias wrench (gravity included)
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Gown;   // Σ Ic_n S_n, 6 × NM
+    Eigen::Matrix<double, 6, Eigen::Dynamic> Gsum;   // Gown + active nodes' Ic S
+    Eigen::VectorXd fown;                // Σ S_nl · W_n of the point masses
+    // FLEX: largest elastic displacement |Φη| of a node; in the integral form an
+    // upper bound (phiMax |η|) while that bound is ≤ the body size, exact above.
+    double maxDeflection = 0;
     // Hinge coordinates, rates and accelerations in DOF order (prescribed included).
     double q[6] = {0, 0, 0, 0, 0, 0}, qd[6] = {0, 0, 0, 0, 0, 0}, qdd[6] = {0, 0, 0, 0, 0, 0};
     double Qhinge[6] = {0, 0, 0, 0, 0, 0};   // generalized active force on each hinge DOF

@@ -239,6 +239,23 @@ TEST_CASE("Plant::rhs allocates nothing: tree with FLEX body, wheel, SPRING, BUS
     checkNone(loadOk(treeDeck()));
 }
 
+// FLEX integral form: a JET at a node without kinematics activates it on its first
+// load, an accelerometer at another is computed on demand; the reference form too.
+TEST_CASE("Plant::rhs allocates nothing: FLEX body in integral form, loads and sensors at other nodes") {
+    std::string d = "BODY,1,RIGID,50,0.1,0,0.05\n+,20,25,30,0.5,0.2,0.1\nNODE,1,1,1,0,0\n";
+    d += "HINGE,1,0,0,SPHERE\nHINIT,1,1,,0.05\nHINIT,1,2,,-0.1\nHINIT,1,3,,0.2\n";
+    d += flexBody(2, 40, 5) + "HINGE,2,1,1\nHROT,2,0,0,1\nHINIT,2,1,0.2,0.3\n";
+    d += "BODY,3,RIGID,2,0.2,0.1,0\n+,0.05,0.06,0.07\nHINGE,3,2,40\nHROT,3,1,0,0\n";
+    d += "ACTUATOR,1,JET,2,17\n+,0,0,1,1,5\nSENSOR,1,ACCEL,2,23\n+,0,1,0\nCONNECT,S1,A1,0.1\n";
+    d += "GRAVITY,0.3,-9.81,0.5\nTIME,0,1,0.01\n";
+    Loaded l = loadOk(d);
+    SUBCASE("integral form") { checkNone(l); }
+    SUBCASE("node by node") {
+        l.model.flexByNodes = true;
+        checkNone(l);
+    }
+}
+
 TEST_CASE("Plant::rhs allocates nothing: sensors, actuators and controller blocks") {
     checkNone(loadOk(controlledDeck()));
 }
