@@ -78,19 +78,19 @@ std::string spacecraftDeck(int arms, int len) {
     return d + "TIME,0,1,0.01\n";
 }
 
-// FLEX body k, 20 nodes along x (mass 0.5 each), nm bending modes in y and z.
-std::string flexBody(int k, int nm) {
-    const int nn = 20;
+// FLEX body k, nn nodes along x (mass 0.5 each, rotary inertia unless
+// `pointMasses`), nm bending modes in y and z.
+std::string flexBody(int k, int nm, int nn = 20, bool pointMasses = false) {
     std::string d = fmt::format("BODY,{},FLEX\n", k);
     for (int n = 1; n <= nn; ++n)
-        d += fmt::format("NODE,{},{},{:.3f},0,0,0.5\n+,0.002,0.001,0.001\n", k, n, 0.1 * n);
+        d += fmt::format("NODE,{},{},{:.4f},0,0,0.5\n{}", k, n, 2.0 * n / nn, pointMasses ? "" : "+,0.002,0.001,0.001\n");
     for (int l = 1; l <= nm; ++l) {
         d += fmt::format("MODE,{},{},{:.1f},0.01\nMINIT,{},{},0.01,0.02\n", k, l, 1.0 + l, k, l);
         // sampled cantilever-like shapes: independent for l ≤ 20
         const double beta = (2 * ((l + 1) / 2) - 1) * M_PI / 2;
         for (int n = 1; n <= nn; ++n) {
             const double s = static_cast<double>(n) / nn;
-            const double u = std::sin(beta * s), r = beta * std::cos(beta * s) / (0.1 * nn);
+            const double u = std::sin(beta * s), r = beta * std::cos(beta * s) / 2.0;
             d += l % 2 == 1 ? fmt::format("SHAPE,{},{},{},0,{:.6f},0\n+,0,0,{:.6f}\n", k, l, n, u, r)
                             : fmt::format("SHAPE,{},{},{},0,0,{:.6f}\n+,0,{:.6f},0\n", k, l, n, u, -r);
         }
@@ -106,6 +106,14 @@ std::string flexChainDeck(int nb, int nm) {
         d += fmt::format("HINGE,{},{},{}\nHROT,{},{}\nHINIT,{},1,0.1,0.2\n", k, k - 1, k == 1 ? 0 : 20, k,
                          k % 2 ? "0,0,1" : "0,1,0", k);
     }
+    return d + "GRAVITY,0,-9.81,0\nTIME,0,1,0.01\n";
+}
+
+// One FLEX body of nn nodes and 6 modes on a 1-DOF hinge, a rigid body at its tip.
+std::string flexNodesDeck(int nn, bool pointMasses) {
+    std::string d = fmt::format("TITLE flex {} nodes\n", nn) + flexBody(1, 6, nn, pointMasses);
+    d += "HINGE,1,0,0\nHROT,1,0,0,1\nHINIT,1,1,0.1,0.2\n";
+    d += fmt::format("BODY,2,RIGID,1,0.1,0,0\n+,0.01,0.01,0.01\nHINGE,2,1,{}\nHROT,2,0,1,0\n", nn);
     return d + "GRAVITY,0,-9.81,0\nTIME,0,1,0.01\n";
 }
 
@@ -172,6 +180,7 @@ Timing timeRhs(tt::Plant& plant, double minSeconds) {
 
 struct Case {
     std::string name, deck;
+    bool flexByNodes = false;   // FLEX bodies in the node-by-node reference form
 };
 
 // One table line; returns ns per evaluation (0 when the deck is rejected).
@@ -181,7 +190,9 @@ double row(const Case& c, double minSeconds) {
         fmt::print("{:<24} deck rejected (see stderr)\n", c.name);
         return 0;
     }
-    tt::Plant plant(b.spec, b.model);
+    tt::Model model = b.model;
+    model.flexByNodes = c.flexByNodes;
+    tt::Plant plant(b.spec, model);
     const Timing t = timeRhs(plant, minSeconds);
     const double perDof = b.model.ns > 0 ? t.nsPerEval / b.model.ns : 0.0;
     fmt::print("{:<24} {:>6} {:>5} {:>12.0f} {:>12.0f} {:>10.1f}\n", c.name, b.model.bodies.size(), b.model.ns,
@@ -225,6 +236,11 @@ std::vector<Case> cases() {
     v.push_back({"3 rot, 2 locked x10", chainDeck(10, "LOCKED")});
     for (int nm : {1, 2, 5, 10, 20}) v.push_back({fmt::format("flex 1 body {} modes", nm), flexChainDeck(1, nm)});
     for (int nb : {2, 4, 8}) v.push_back({fmt::format("flex {} bodies 5 modes", nb), flexChainDeck(nb, 5)});
+    // the cost against the node count: point masses (integral form, then node by node), rotary inertia
+    for (int nn : {20, 200, 2000}) v.push_back({fmt::format("flex pm {}n 6m", nn), flexNodesDeck(nn, true)});
+    for (int nn : {20, 200, 2000})
+        v.push_back({fmt::format("flex pm {}n 6m nodes", nn), flexNodesDeck(nn, true), true});
+    for (int nn : {20, 200, 2000}) v.push_back({fmt::format("flex rot {}n 6m", nn), flexNodesDeck(nn, false)});
     return v;
 }
 

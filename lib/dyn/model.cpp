@@ -6,6 +6,7 @@
 #include "dyn/workspace.hpp"
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <map>
 
@@ -320,6 +321,10 @@ NodeRef findNode(const Model& m, int bodyId, int nodeId) { return nodeRef(m, bod
 Model buildModel(const ModelSpec& spec, Diagnostics& diags) {
     Model m;
     m.title = spec.title;
+    // TREETOPS_FLEXFORM=NODES: FLEX bodies in the node-by-node reference form
+    // (manual/theory.md §8); unset or anything else: the modal-integral form.
+    const char* form = std::getenv("TREETOPS_FLEXFORM");
+    m.flexByNodes = form != nullptr && std::string(form) == "NODES";
     addNodes(spec, 0, m.groundNodes);
     std::vector<const BodySpec*> bodies;
     for (const BodySpec& b : spec.bodies) bodies.push_back(&b);

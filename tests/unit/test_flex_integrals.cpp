@@ -5,6 +5,7 @@
 // Expected values: the reference form (a different computation, the sums over
 // every node), and for the node count the hand-counted carrying nodes.
 #include <cmath>
+#include <cstdlib>
 #include <fmt/format.h>
 #include "fixture.hpp"
 
@@ -133,4 +134,17 @@ TEST_CASE("FLEX integral form: energy and momenta of a free-flying flexible spac
         for (double v : s) scale = std::max(scale, std::abs(v));
         CHECK(maxDeviation(s) < 1e-8 * scale);
     }
+}
+
+TEST_CASE("FLEX form: TREETOPS_FLEXFORM=NODES selects the node-by-node form, otherwise integrals") {
+    const std::string deck = spacecraft(8, false);
+    ::setenv("TREETOPS_FLEXFORM", "NODES", 1);
+    const Loaded nodes = loadOk(deck);
+    ::setenv("TREETOPS_FLEXFORM", "INTEGRALS", 1);
+    const Loaded integrals = loadOk(deck);
+    ::unsetenv("TREETOPS_FLEXFORM");
+    const Loaded unset = loadOk(deck);
+    CHECK(nodes.model.flexByNodes);
+    CHECK_FALSE(integrals.model.flexByNodes);
+    CHECK_FALSE(unset.model.flexByNodes);
 }
