@@ -29,7 +29,8 @@ TREEPLOT_SRC := $(wildcard sim/treeplot/*.cpp)
 TREESET_SRC := $(wildcard setup/treeset/*.cpp)
 TREEFLX_SRC := $(wildcard setup/treeflx/*.cpp)
 TEST_SRC    := $(wildcard tests/unit/*.cpp)
-BENCH_SRC   := $(wildcard bench/*.cpp)
+BENCH_SRC   := $(filter-out bench/peers_%.cpp,$(wildcard bench/*.cpp))
+PEERS_SRC   := $(wildcard bench/peers_*.cpp)
 USERLIB_SRC := $(wildcard data/userctl/*.c)
 
 obj = $(patsubst %.cpp,$(BUILD)/obj/%.o,$(1))
@@ -40,7 +41,7 @@ COREA     := $(BUILD)/libtreeset.a
 PROGRAMS  := $(BUILD)/treetops $(BUILD)/treeplot $(BUILD)/treeset $(BUILD)/treeflx
 USERLIBS  := $(patsubst data/userctl/%.c,data/userctl/%.so,$(USERLIB_SRC))
 
-.PHONY: all deps run test unit bench soak fuzz check-asan install manual clean
+.PHONY: all deps run test unit bench bench-peers soak fuzz check-asan install manual clean
 all: $(PROGRAMS) $(BUILD)/unit_tests $(USERLIBS)
 
 deps:
@@ -86,6 +87,24 @@ test: deps
 bench: deps
 	@$(MAKE) --no-print-directory $(BUILD)/bench
 	@$(BUILD)/bench
+
+# Simbody 3.7 and MuJoCo 2.2.2 (Debian packages) are installed here, for this
+# target only: they are benchmark dependencies, not the programs'.
+PEER_PKGS := libsimbody-dev libmujoco-dev
+# Simbody 3.7's headers are ambiguous under C++20 (reversed ==): its file is C++17
+PEER_CFLAGS = $(filter-out -std=%,$(shell pkg-config --cflags simbody 2>/dev/null))
+PEER_LIBS = $(shell pkg-config --libs simbody 2>/dev/null) -lmujoco
+bench-peers: deps
+	@dpkg -s $(PEER_PKGS) >/dev/null 2>&1 || { apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $(PEER_PKGS); }
+	@$(MAKE) --no-print-directory $(BUILD)/bench-peers
+	@$(BUILD)/bench-peers
+
+$(BUILD)/obj/bench/peers_simbody.o: bench/peers_simbody.cpp
+	@mkdir -p $(dir $@)
+	$(CXX) $(CXXFLAGS) -isystem /usr/include/simbody $(PEER_CFLAGS) -std=c++17 -UNDEBUG -c $< -o $@
+
+$(BUILD)/bench-peers: $(call obj,$(PEERS_SRC)) $(LIBA)
+	$(CXX) $(LDFLAGS) $^ -o $@ $(LDLIBS) $(PEER_LIBS)
 
 soak: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all
