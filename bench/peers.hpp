@@ -9,26 +9,45 @@
 
 namespace peers {
 
-// Serial chain of n links (1 kg, cm 0.5 m along x, inertia 0.01, 0.1, 0.1 kg·m²
-// about the cm, the next hinge 1 m along x), gravity −9.81 along y. Pin: one
-// rotation per hinge, axes z, y, x in turn (link k: axis k mod 3). Sphere: a
-// ball joint. State: pin q, u per link; sphere the quaternion (w, x, y, z) of
-// the link relative to its parent and the relative angular velocity in the link.
-struct Chain {
-    bool sphere = false;
-    int n = 0;
+// A tree of rigid bodies, gravity −9.81 along y. Body k hangs from body
+// `parent` (−1: the ground, at the origin) at `at` (parent frame); its hinge is
+// a pin about `axis` (a unit coordinate axis), a ball, or free (ball plus the
+// three translations of the ground). Mass m, centre of mass cm, principal
+// inertia I about the cm, all in the body frame (= the parent frame at q = 0).
+enum class Joint { Pin, Ball, Free };
+
+struct TreeBody {
+    int parent = -1;
+    double at[3] = {0, 0, 0};
+    Joint joint = Joint::Pin;
+    int axis = 2;                  // pin: 0 x, 1 y, 2 z
+    double m = 1, cm[3] = {0.5, 0, 0}, I[3] = {0.01, 0.1, 0.1};
+};
+
+// One state: pin angle and rate; ball/free the quaternion (w, x, y, z) of the
+// body relative to its parent and the relative angular velocity in the body;
+// free also the position and velocity of the body origin in the ground.
+struct BodyState {
+    double q = 0, u = 0;
+    double e[4] = {1, 0, 0, 0}, w[3] = {0, 0, 0}, p[3] = {0, 0, 0}, v[3] = {0, 0, 0};
+};
+
+struct Tree {
+    std::string name;
+    std::vector<TreeBody> bodies;   // parents before children
 };
 
 struct Result {
     bool ok = false;
     double nsPerEval = 0;
-    std::vector<double> udot;   // pin: q̈; sphere: relative angular acceleration in the link
+    // per body: pin q̈; ball the angular acceleration in the body; free the same, then the
+    // acceleration of the body origin in the ground
+    std::vector<double> udot;
     std::string error;
 };
 
-// q: n angles or 4n quaternion components; u: n rates or 3n angular velocities.
-Result simbodyChain(const Chain& c, const std::vector<double>& q, const std::vector<double>& u, double seconds);
-Result mujocoChain(const Chain& c, const std::vector<double>& q, const std::vector<double>& u, double seconds);
+Result simbodyTree(const Tree& t, const std::vector<BodyState>& x, double seconds);
+Result mujocoTree(const Tree& t, const std::vector<BodyState>& x, double seconds);
 
 // Nanoseconds per call of f: doubles the batch until it takes seconds/3, the
 // fastest of three such batches.

@@ -19,16 +19,85 @@
 
 namespace {
 
-// The chain of peers.hpp as a deck (links as in bench/bench.cpp).
-std::string chainDeck(const peers::Chain& c) {
-    static const char* axes[3] = {"0,0,1", "0,1,0", "1,0,0"};
-    std::string d = fmt::format("TITLE peers chain {}\n", c.n);
-    for (int k = 1; k <= c.n; ++k) {
-        d += fmt::format("BODY,{},RIGID,1.0,0.5,0,0\n+,0.01,0.1,0.1\nNODE,{},1,1.0,0,0\n", k, k);
-        d += fmt::format("HINGE,{},{},{},{}\n", k, k - 1, k == 1 ? 0 : 1, c.sphere ? "SPHERE" : "GIMBAL");
-        if (!c.sphere) d += fmt::format("HROT,{},{}\n", k, axes[k % 3]);
+// The tree of peers.hpp as a deck: body k is BODY k+1; children hang at nodes
+// of their parent numbered in order.
+std::string treeDeck(const peers::Tree& t) {
+    static const char* axes[3] = {"1,0,0", "0,1,0", "0,0,1"};
+    std::string d = fmt::format("TITLE peers {}\n", t.name);
+    std::vector<int> nodes(t.bodies.size(), 0);
+    for (size_t k = 0; k < t.bodies.size(); ++k) {
+        const peers::TreeBody& b = t.bodies[k];
+        const int id = static_cast<int>(k) + 1;
+        d += fmt::format("BODY,{},RIGID,{},{},{},{}\n+,{},{},{}\n", id, b.m, b.cm[0], b.cm[1], b.cm[2], b.I[0], b.I[1],
+                         b.I[2]);
+        int pnode = 0;
+        if (b.parent >= 0) {
+            pnode = ++nodes[static_cast<size_t>(b.parent)];
+            d += fmt::format("NODE,{},{},{},{},{}\n", b.parent + 1, pnode, b.at[0], b.at[1], b.at[2]);
+        }
+        d += fmt::format("HINGE,{},{},{},{}\n", id, b.parent + 1, pnode, b.joint == peers::Joint::Pin ? "GIMBAL" : "SPHERE");
+        if (b.joint == peers::Joint::Pin) d += fmt::format("HROT,{},{}\n", id, axes[b.axis]);
+        if (b.joint == peers::Joint::Free)
+            d += fmt::format("HTRAN,{},1,0,0\nHTRAN,{},0,1,0\nHTRAN,{},0,0,1\n", id, id, id);
     }
     return d + "GRAVITY,0,-9.81,0\nTIME,0,1,0.01\n";
+}
+
+// Pin axes z, y, x in turn along a chain (link k, 1-based: k mod 3 = 0 z, 1 y, 2 x).
+int chainAxis(int k) { return k % 3 == 0 ? 2 : k % 3 == 1 ? 1 : 0; }
+
+peers::Tree chain(bool sphere, int n) {
+    peers::Tree t;
+    t.name = fmt::format("{} chain {}", sphere ? "sphere" : "pin", n);
+    for (int k = 1; k <= n; ++k) {
+        peers::TreeBody b;
+        b.parent = k - 2;
+        if (k > 1) b.at[0] = 1;
+        b.joint = sphere ? peers::Joint::Ball : peers::Joint::Pin;
+        b.axis = chainAxis(k);
+        t.bodies.push_back(b);
+    }
+    return t;
+}
+
+// Fixed base, each body carrying two (at (1, ±0.3, 0)), `levels` deep: 2^levels − 1 bodies.
+peers::Tree branched(int levels) {
+    peers::Tree t;
+    t.name = fmt::format("branched {}", (1 << levels) - 1);
+    for (int k = 0; k < (1 << levels) - 1; ++k) {
+        peers::TreeBody b;
+        b.parent = k == 0 ? -1 : (k - 1) / 2;
+        if (k > 0) {
+            b.at[0] = 1;
+            b.at[1] = k % 2 ? 0.3 : -0.3;
+        }
+        b.axis = chainAxis(k + 1);
+        t.bodies.push_back(b);
+    }
+    return t;
+}
+
+// Free-flying hub (50 kg) with `arms` arms of `len` pin links.
+peers::Tree freeBase(int arms, int len) {
+    peers::Tree t;
+    t.name = fmt::format("free base {}x{}", arms, len);
+    peers::TreeBody hub;
+    hub.joint = peers::Joint::Free;
+    hub.m = 50;
+    hub.cm[0] = 0;
+    hub.I[0] = 10, hub.I[1] = 12, hub.I[2] = 15;
+    t.bodies.push_back(hub);
+    for (int a = 0; a < arms; ++a)
+        for (int l = 1; l <= len; ++l) {
+            peers::TreeBody b;
+            const double ang = 2 * M_PI * a / arms;
+            b.parent = l == 1 ? 0 : static_cast<int>(t.bodies.size()) - 1;
+            b.at[0] = l == 1 ? std::cos(ang) : 1;
+            b.at[1] = l == 1 ? std::sin(ang) : 0;
+            b.axis = chainAxis(l);
+            t.bodies.push_back(b);
+        }
+    return t;
 }
 
 struct Built {
@@ -58,27 +127,71 @@ Built build(const std::string& text) {
     return b;
 }
 
-// One state of the chain: angles and rates, or unit quaternions and angular velocities.
-void chainState(const peers::Chain& c, std::vector<double>& q, std::vector<double>& u) {
-    q.clear();
-    u.clear();
-    for (int k = 0; k < c.n; ++k) {
-        if (c.sphere) {
-            double e[4] = {1, 0.1 * std::sin(k + 1.0), 0.1 * std::cos(k + 1.0), 0.05};
-            const double s = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
-            for (double v : e) q.push_back(v / s);
-            u.insert(u.end(), {0.2, -0.1, 0.3 * std::sin(k + 1.0)});
-        } else {
-            q.push_back(0.3 * std::sin(k + 1.0));
-            u.push_back(0.5 * std::cos(k + 1.0));
+// FLEX body k: nn point-mass nodes along x (0.5 kg each, 2 m), nm bending
+// modes in y and z (sampled cantilever shapes, as in bench/bench.cpp).
+std::string flexBody(int k, int nm, int nn) {
+    std::string d = fmt::format("BODY,{},FLEX\n", k);
+    for (int n = 1; n <= nn; ++n) d += fmt::format("NODE,{},{},{:.4f},0,0,0.5\n", k, n, 2.0 * n / nn);
+    for (int l = 1; l <= nm; ++l) {
+        d += fmt::format("MODE,{},{},{:.1f},0.01\nMINIT,{},{},0.01,0.02\n", k, l, 1.0 + l, k, l);
+        const double beta = (2 * ((l + 1) / 2) - 1) * M_PI / 2;
+        for (int n = 1; n <= nn; ++n) {
+            const double s = static_cast<double>(n) / nn;
+            const double u = std::sin(beta * s), r = beta * std::cos(beta * s) / 2.0;
+            d += l % 2 == 1 ? fmt::format("SHAPE,{},{},{},0,{:.6f},0\n+,0,0,{:.6f}\n", k, l, n, u, r)
+                            : fmt::format("SHAPE,{},{},{},0,0,{:.6f}\n+,0,{:.6f},0\n", k, l, n, u, -r);
         }
     }
+    return d;
 }
 
-peers::Result treetopsChain(const peers::Chain& c, const std::vector<double>& q, const std::vector<double>& u,
-                            double seconds) {
+// nb FLEX bodies in series, each on a pin at the tip node of the one before.
+std::string flexChainDeck(int nb, int nm, int nn) {
+    std::string d = fmt::format("TITLE flex {} x {} modes x {} nodes\n", nb, nm, nn);
+    for (int k = 1; k <= nb; ++k) {
+        d += flexBody(k, nm, nn);
+        d += fmt::format("HINGE,{},{},{}\nHROT,{},{}\nHINIT,{},1,0.1,0.2\n", k, k - 1, k == 1 ? 0 : nn, k,
+                         k % 2 ? "0,0,1" : "0,1,0", k);
+    }
+    return d + "GRAVITY,0,-9.81,0\nTIME,0,1,0.01\n";
+}
+
+// Treetops alone (no peer has modal bodies): µs per evaluation.
+void flexRow(const std::string& name, const std::string& deck, double seconds) {
+    const Built b = build(deck);
+    if (!b.ok) {
+        fmt::print("{:<16} deck rejected\n", name);
+        return;
+    }
+    tt::Plant plant(b.spec, b.model);
+    std::vector<double> y(static_cast<size_t>(plant.layout().n)), dy(y.size());
+    plant.initial(0.0, y.data());
+    const double ns = peers::nsPerCall([&] { plant.rhs(0.0, y.data(), dy.data()); }, seconds);
+    fmt::print("{:<16} {:>10.2f} {:>10} {:>10}\n", name, ns / 1000, "-", "-");
+    std::fflush(stdout);
+}
+
+// One state of the tree.
+std::vector<peers::BodyState> treeState(const peers::Tree& t) {
+    std::vector<peers::BodyState> x(t.bodies.size());
+    for (size_t k = 0; k < x.size(); ++k) {
+        const double s = std::sin(k + 1.0), c = std::cos(k + 1.0);
+        peers::BodyState& b = x[k];
+        b.q = 0.3 * s;
+        b.u = 0.5 * c;
+        const double e[4] = {1, 0.1 * s, 0.1 * c, 0.05};
+        const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
+        for (int i = 0; i < 4; ++i) b.e[i] = e[i] / n;
+        b.w[0] = 0.2, b.w[1] = -0.1, b.w[2] = 0.3 * s;
+        b.p[0] = 0.1, b.p[1] = -0.2, b.p[2] = 0.3;
+        b.v[0] = 0.05, b.v[1] = 0.1, b.v[2] = -0.02;
+    }
+    return x;
+}
+
+peers::Result treetopsTree(const peers::Tree& t, const std::vector<peers::BodyState>& x, double seconds) {
     peers::Result r;
-    const Built b = build(chainDeck(c));
+    const Built b = build(treeDeck(t));
     if (!b.ok) {
         r.error = "deck rejected";
         return r;
@@ -87,23 +200,32 @@ peers::Result treetopsChain(const peers::Chain& c, const std::vector<double>& q,
     tt::Plant plant(b.spec, m);
     std::vector<double> y(static_cast<size_t>(plant.layout().n)), dy(y.size());
     plant.initial(0.0, y.data());
-    for (int k = 0; k < c.n; ++k) {
-        const tt::Body& body = m.bodies[static_cast<size_t>(k)];
-        if (c.sphere) {
-            for (int i = 0; i < 4; ++i) y[static_cast<size_t>(body.qSphere + i)] = q[static_cast<size_t>(4 * k + i)];
-            for (int i = 0; i < 3; ++i) y[static_cast<size_t>(m.nq + body.rot[i].u)] = u[static_cast<size_t>(3 * k + i)];
-        } else {
-            y[static_cast<size_t>(body.rot[0].q)] = q[static_cast<size_t>(k)];
-            y[static_cast<size_t>(m.nq + body.rot[0].u)] = u[static_cast<size_t>(k)];
+    auto q = [&](int i) -> double& { return y[static_cast<size_t>(i)]; };
+    auto u = [&](int i) -> double& { return y[static_cast<size_t>(m.nq + i)]; };
+    for (size_t k = 0; k < t.bodies.size(); ++k) {
+        const tt::Body& body = m.bodies[k];
+        const peers::BodyState& s = x[k];
+        if (t.bodies[k].joint == peers::Joint::Pin) {
+            q(body.rot[0].q) = s.q;
+            u(body.rot[0].u) = s.u;
+            continue;
         }
+        for (int i = 0; i < 4; ++i) q(body.qSphere + i) = s.e[i];
+        for (int i = 0; i < 3; ++i) u(body.rot[static_cast<size_t>(i)].u) = s.w[i];
+        if (t.bodies[k].joint == peers::Joint::Free)
+            for (int i = 0; i < 3; ++i) {
+                q(body.tran[static_cast<size_t>(i)].q) = s.p[i];
+                u(body.tran[static_cast<size_t>(i)].u) = s.v[i];
+            }
     }
     if (!plant.rhs(0.0, y.data(), dy.data())) {
         r.error = "rhs failed";
         return r;
     }
-    for (int k = 0; k < c.n; ++k) {
-        const tt::Body& body = m.bodies[static_cast<size_t>(k)];
-        for (size_t i = 0; i < body.rot.size(); ++i) r.udot.push_back(dy[static_cast<size_t>(m.nq + body.rot[i].u)]);
+    for (size_t k = 0; k < t.bodies.size(); ++k) {
+        const tt::Body& body = m.bodies[k];
+        for (const tt::HingeDof& d : body.rot) r.udot.push_back(dy[static_cast<size_t>(m.nq + d.u)]);
+        for (const tt::HingeDof& d : body.tran) r.udot.push_back(dy[static_cast<size_t>(m.nq + d.u)]);
     }
     r.nsPerEval = peers::nsPerCall([&] { plant.rhs(0.0, y.data(), dy.data()); }, seconds);
     r.ok = true;
@@ -143,16 +265,17 @@ int main(int argc, char** argv) {
     fmt::print("{}\n", std::string(84, '-'));
     bool agree = true;
     std::vector<std::string> notes;
-    std::vector<peers::Chain> chains;
-    for (int n : {3, 10, 30, 100, 300}) chains.push_back({false, n});
-    for (int n : {3, 10, 30, 100}) chains.push_back({true, n});
-    for (const peers::Chain& c : chains) {
-        std::vector<double> q, u;
-        chainState(c, q, u);
-        const peers::Result t = treetopsChain(c, q, u, seconds);
-        const peers::Result s = peers::simbodyChain(c, q, u, seconds);
-        const peers::Result j = peers::mujocoChain(c, q, u, seconds);
-        const std::string name = fmt::format("{} chain {}", c.sphere ? "sphere" : "pin", c.n);
+    std::vector<peers::Tree> trees;
+    for (int n : {3, 10, 30, 100, 300}) trees.push_back(chain(false, n));
+    for (int n : {3, 10, 30, 100}) trees.push_back(chain(true, n));
+    trees.push_back(branched(4));
+    trees.push_back(freeBase(4, 3));
+    for (const peers::Tree& tree : trees) {
+        const std::vector<peers::BodyState> x = treeState(tree);
+        const peers::Result t = treetopsTree(tree, x, seconds);
+        const peers::Result s = peers::simbodyTree(tree, x, seconds);
+        const peers::Result j = peers::mujocoTree(tree, x, seconds);
+        const std::string& name = tree.name;
         if (!t.ok) {
             fmt::print("{:<16} treetops failed: {}\n", name, t.error);
             agree = false;
@@ -178,6 +301,10 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
     }
     for (const std::string& n : notes) fmt::print("n/a  {}\n", n);
+    fmt::print("treetops only: FLEX bodies of point-mass nodes (modal-integral form)\n");
+    for (int nn : {20, 200, 2000}) flexRow(fmt::format("flex {}n 6m", nn), flexChainDeck(1, 6, nn), seconds);
+    for (int nm : {1, 5, 20}) flexRow(fmt::format("flex 20n {}m", nm), flexChainDeck(1, nm, 20), seconds);
+    for (int nb : {1, 4, 16}) flexRow(fmt::format("flex {}x 20n 5m", nb), flexChainDeck(nb, 5, 20), seconds);
     if (!agree) {
         fmt::print("the accelerations differ by more than {:.0e} relative: the models are not the same\n", kAgree);
         return 1;

@@ -8,62 +8,68 @@ namespace peers {
 
 namespace {
 
-// F and M frames that turn the pin's z axis into link k's axis (z, y, x in turn).
-Rotation pinAxis(int k) {
-    if (k % 3 == 1) return Rotation(-Pi / 2, XAxis);   // z → y
-    if (k % 3 == 2) return Rotation(Pi / 2, YAxis);    // z → x
+// F and M frames that turn the pin's z axis into the body's axis.
+Rotation pinAxis(int axis) {
+    if (axis == 1) return Rotation(-Pi / 2, XAxis);   // z → y
+    if (axis == 0) return Rotation(Pi / 2, YAxis);    // z → x
     return Rotation();
 }
 
 }  // namespace
 
-Result simbodyChain(const Chain& c, const std::vector<double>& q, const std::vector<double>& u, double seconds) {
+Result simbodyTree(const Tree& t, const std::vector<BodyState>& x, double seconds) {
     Result r;
     MultibodySystem sys;
     SimbodyMatterSubsystem matter(sys);
     GeneralForceSubsystem forces(sys);
     Force::UniformGravity gravity(forces, matter, Vec3(0, -9.81, 0));
-    // inertia about the body origin: the cm's plus m (|c|² 1 − c cᵀ), c = (0.5, 0, 0)
-    const Body::Rigid link(MassProperties(1.0, Vec3(0.5, 0, 0), Inertia(0.01, 0.1 + 0.25, 0.1 + 0.25)));
-    std::vector<MobilizedBody> bodies;
-    MobilizedBody parent = matter.Ground();
-    for (int k = 1; k <= c.n; ++k) {
-        const Vec3 at = k == 1 ? Vec3(0) : Vec3(1, 0, 0);
-        if (c.sphere) {
-            MobilizedBody::Ball b(parent, Transform(at), link, Transform());
-            parent = b;
-        } else {
-            MobilizedBody::Pin b(parent, Transform(pinAxis(k), at), link, Transform(pinAxis(k)));
-            parent = b;
-        }
-        bodies.push_back(parent);
+    std::vector<MobilizedBody> mb;
+    for (const TreeBody& b : t.bodies) {
+        const Vec3 c(b.cm[0], b.cm[1], b.cm[2]);
+        // inertia about the body origin: the cm's plus m (|c|² 1 − c cᵀ)
+        const Inertia I = Inertia(b.I[0], b.I[1], b.I[2]) + Inertia::pointMassAt(c, b.m);
+        const Body::Rigid body(MassProperties(b.m, c, I));
+        MobilizedBody parent = b.parent < 0 ? MobilizedBody(matter.Ground()) : mb[b.parent];
+        const Vec3 at(b.at[0], b.at[1], b.at[2]);
+        if (b.joint == Joint::Pin) mb.push_back(MobilizedBody::Pin(parent, Transform(pinAxis(b.axis), at), body,
+                                                                   Transform(pinAxis(b.axis))));
+        else if (b.joint == Joint::Ball) mb.push_back(MobilizedBody::Ball(parent, Transform(at), body, Transform()));
+        else mb.push_back(MobilizedBody::Free(parent, Transform(at), body, Transform()));
     }
     sys.realizeTopology();
     State s = sys.getDefaultState();
-    std::vector<Rotation> rel(c.n);
-    for (int k = 0; k < c.n; ++k) {
-        if (c.sphere) {
-            const Quaternion e(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]);
-            for (int i = 0; i < 4; ++i) bodies[k].setOneQ(s, i, e[i]);
-            rel[k] = Rotation(e);
-            // Ball speeds: the angular velocity in the parent-side frame F
-            const Vec3 wF = rel[k] * Vec3(u[3 * k], u[3 * k + 1], u[3 * k + 2]);
-            for (int i = 0; i < 3; ++i) bodies[k].setOneU(s, i, wF[i]);
-        } else {
-            bodies[k].setOneQ(s, 0, q[k]);
-            bodies[k].setOneU(s, 0, u[k]);
+    std::vector<Rotation> rel(t.bodies.size());
+    for (size_t k = 0; k < t.bodies.size(); ++k) {
+        const BodyState& xs = x[k];
+        if (t.bodies[k].joint == Joint::Pin) {
+            mb[k].setOneQ(s, 0, xs.q);
+            mb[k].setOneU(s, 0, xs.u);
+            continue;
         }
+        const Quaternion e(xs.e[0], xs.e[1], xs.e[2], xs.e[3]);
+        for (int i = 0; i < 4; ++i) mb[k].setOneQ(s, i, e[i]);
+        rel[k] = Rotation(e);
+        // Ball and Free speeds: the angular velocity in the parent-side frame F
+        const Vec3 wF = rel[k] * Vec3(xs.w[0], xs.w[1], xs.w[2]);
+        for (int i = 0; i < 3; ++i) mb[k].setOneU(s, i, wF[i]);
+        if (t.bodies[k].joint == Joint::Free)
+            for (int i = 0; i < 3; ++i) {
+                mb[k].setOneQ(s, 4 + i, xs.p[i] - t.bodies[k].at[i]);
+                mb[k].setOneU(s, 3 + i, xs.v[i]);
+            }
     }
     sys.realize(s, Stage::Acceleration);
-    for (int k = 0; k < c.n; ++k) {
-        if (c.sphere) {
-            // d/dt (R w_M) = R ẇ_M (ω × R w_M = 0): the link-frame rate is Rᵀ u̇
-            const Vec3 aF(bodies[k].getOneUDot(s, 0), bodies[k].getOneUDot(s, 1), bodies[k].getOneUDot(s, 2));
-            const Vec3 aM = ~rel[k] * aF;
-            for (int i = 0; i < 3; ++i) r.udot.push_back(aM[i]);
-        } else {
-            r.udot.push_back(bodies[k].getOneUDot(s, 0));
+    for (size_t k = 0; k < t.bodies.size(); ++k) {
+        if (t.bodies[k].joint == Joint::Pin) {
+            r.udot.push_back(mb[k].getOneUDot(s, 0));
+            continue;
         }
+        // d/dt (R w_B) = R ẇ_B (ω × R w_B = 0): the body-frame rate is Rᵀ u̇
+        const Vec3 aF(mb[k].getOneUDot(s, 0), mb[k].getOneUDot(s, 1), mb[k].getOneUDot(s, 2));
+        const Vec3 aB = ~rel[k] * aF;
+        for (int i = 0; i < 3; ++i) r.udot.push_back(aB[i]);
+        if (t.bodies[k].joint == Joint::Free)
+            for (int i = 0; i < 3; ++i) r.udot.push_back(mb[k].getOneUDot(s, 3 + i));
     }
     r.nsPerEval = nsPerCall([&] {
         s.updQ();   // invalidates Position and above: a full evaluation
