@@ -52,10 +52,11 @@ std::string spacecraft(int nn, bool rotary) {
 
 // Right-hand side of both forms at the initial state, a step later and perturbed.
 std::vector<std::vector<double>> bothForms(const Loaded& l, double etaScale) {
-    Model byNodes = l.model;
+    Model integrals = l.model, byNodes = l.model;
+    integrals.flexByNodes = false;   // whatever TREETOPS_FLEXFORM says
     byNodes.flexByNodes = true;
     std::vector<std::vector<double>> out;
-    for (const Model* m : std::initializer_list<const Model*>{&l.model, &byNodes}) {
+    for (const Model* m : std::initializer_list<const Model*>{&integrals, &byNodes}) {
         Plant plant(l.spec, *m);
         std::vector<double> y(static_cast<size_t>(plant.layout().n)), dy(y.size());
         plant.initial(0.0, y.data());
@@ -98,7 +99,8 @@ TEST_CASE("FLEX integral form: the same state derivative as node by node, nodes 
 
 TEST_CASE("FLEX integral form: kinematics only at the nodes that carry something") {
     // child hinge (3), JET (5), SPRING (6): 3 nodes; the accelerometer (7) is read on demand
-    const Loaded l = loadOk(spacecraft(200, false));
+    Loaded l = loadOk(spacecraft(200, false));
+    l.model.flexByNodes = false;
     const Body& arm = l.model.bodies[static_cast<size_t>(l.model.bodyIndex(2))];
     std::vector<int> ids;
     for (int n : arm.kinNodes) ids.push_back(arm.nodes[static_cast<size_t>(n)].id);
@@ -123,8 +125,8 @@ TEST_CASE("FLEX integral form: energy and momenta of a free-flying flexible spac
     for (size_t p = 0; (p = d.find(",0.02\nMINIT", p)) != std::string::npos;) d.replace(p, 5, ",0");
     d.replace(d.find("TIME,0,1,0.01"), 13, "TIME,0,2,0.01\nINTEG,RK8PD,,1e-11,1e-13");
     d += "OUTPUT,ENERGY,HX,HY,HZ\nOUTPUT,PX,PY,PZ\n";
-    const Loaded l = loadOk(d);
-    REQUIRE_FALSE(l.model.flexByNodes);
+    Loaded l = loadOk(d);
+    l.model.flexByNodes = false;   // whatever TREETOPS_FLEXFORM says
     const History h = run(l);
     REQUIRE(h.complete);
     for (const char* name : {"ENERGY", "HX", "HY", "HZ", "PX", "PY", "PZ"}) {
