@@ -20,6 +20,7 @@
 #include "deck/format.hpp"
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
+#include "nastran/bulk.hpp"
 #include "util/files.hpp"
 
 namespace {
@@ -68,6 +69,9 @@ model:
                         accelerating beam)
   --gstiff-nodes LIST   nodes that get point-load matrices, comma-separated
                         node numbers, or "none" (default: the tip node)
+NASTRAN model (manual/treeflx.md, "NASTRAN models"; in progress):
+  --nastran MODEL.bdf   read and check MODEL's bulk data and print its summary
+                        as comment lines (the modal solution is not built yet)
 output:
   --body ID             body number on the cards (default 1)
   --first-node N        number of the root node (default 1)
@@ -88,7 +92,7 @@ struct Options {
     std::string input, output;
 };
 
-enum class Kind { Real, Int, Vec3, Inertia, Bc, Flag, IntList };
+enum class Kind { Real, Int, Vec3, Inertia, Bc, Flag, IntList, Path };
 
 const std::map<std::string, Kind>& optionKinds() {
     static const std::map<std::string, Kind> kinds = {
@@ -99,7 +103,7 @@ const std::map<std::string, Kind>& optionKinds() {
         {"elements", Kind::Int}, {"modes", Kind::Int}, {"bc", Kind::Bc}, {"keep-rigid", Kind::Flag},
         {"axis", Kind::Vec3}, {"yref", Kind::Vec3}, {"origin", Kind::Vec3}, {"body", Kind::Int},
         {"first-node", Kind::Int}, {"zeta", Kind::Real}, {"with-body", Kind::Flag},
-        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}};
+        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}};
     return kinds;
 }
 
@@ -311,6 +315,34 @@ void checkOutputPath(const Options& o) {
         throw UsageError(fmt::format("{}: the output would overwrite the input file", o.output));
 }
 
+// --nastran: the bulk data read and checked (status 2 and nothing written at
+// the first error), its summary written.
+int nastranMain(const Options& opts) {
+    const std::string path = opts.values.at("nastran");
+    for (const auto& [key, where] : opts.where)
+        if (key != "nastran") throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
+    std::error_code ec;
+    if (!opts.output.empty() && std::filesystem::equivalent(path, opts.output, ec))
+        throw UsageError(fmt::format("{}: the output would overwrite the NASTRAN model", opts.output));
+    tt::nastran::Model model;
+    try {
+        model = tt::nastran::readBulk(path);
+    } catch (const tt::nastran::BulkError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+    for (const std::string& w : model.warnings) std::cerr << w << "\n";
+    const std::string text = tt::nastran::summary(model);
+    if (opts.output.empty()) std::cout << text;
+    else if (const std::string err = tt::writeFileAtomic(opts.output, text); !err.empty()) {
+        std::cerr << "treeflx: error: " << err << "\n";
+        return 1;
+    }
+    std::cerr << "treeflx: note: the bulk data was read and checked; NODE, MODE and SHAPE cards from a NASTRAN "
+                 "model are not made yet\n";
+    return 0;
+}
+
 }  // namespace
 
 static int programMain(int argc, char** argv) {
@@ -320,6 +352,10 @@ static int programMain(int argc, char** argv) {
         bool help = false;
         opts = parseArgs(argc, argv, help);
         if (help) { std::cout << kUsage; return 0; }
+        if (opts.values.count("nastran")) {
+            checkOutputPath(opts);
+            return nastranMain(opts);
+        }
         job = buildJob(opts);
         checkOutputPath(opts);
     } catch (const UsageError& e) {

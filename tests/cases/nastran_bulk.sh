@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# treeflx --nastran (issue 15, milestone 1): the shared pyNastran cantilever
+# (tests/nastran, BSD licence beside it) is read and summarized (12 GRIDs, 9
+# CBAR, 1 CBEAM, 1 CONM2, counted by hand from its cards), the USET card it
+# does not use is a warning, and every malformed model of tests/bad_nastran is
+# exit 2 with its "file:line:col: error:" (the first line of each file) and
+# no output file written or changed.
+set -u
+cd "$(dirname "$0")/../.."
+BIN=${TT_BIN:-$PWD/build}/treeflx
+T=$(mktemp -d "${TMPDIR:-/tmp}/nastran.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+
+pass() { echo "PASS $1"; }
+fail() { echo "FAIL $1: $2"; }
+check() { if eval "$2"; then pass "$1"; else fail "$1" "$3"; fi; }
+
+"$BIN" --nastran tests/nastran/beam_modes.dat -o "$T/sum.dat" 2> "$T/err"
+rc=$?
+check nastran_good_exit "[ $rc -eq 0 ]" "exit $rc: $(head -3 "$T/err")"
+check nastran_grids "grep -qx '\\\$ nastran: 12 GRIDs' '$T/sum.dat'" "$(cat "$T/sum.dat")"
+check nastran_cbar "grep -qx '\\\$ nastran: 9 CBAR' '$T/sum.dat'" "$(cat "$T/sum.dat")"
+check nastran_cbeam "grep -qx '\\\$ nastran: 1 CBEAM' '$T/sum.dat'" "$(cat "$T/sum.dat")"
+check nastran_conm2 "grep -qx '\\\$ nastran: 1 CONM2' '$T/sum.dat'" "$(cat "$T/sum.dat")"
+check nastran_uset_warning "grep -q '^tests/nastran/beam_modes.dat:58:1: warning: USET: card not used by treeflx, ignored' '$T/err'" \
+    "$(cat "$T/err")"
+
+n=0; bad=0
+for f in tests/bad_nastran/*.bdf; do
+    n=$((n + 1))
+    expect=$(head -1 "$f" | sed 's/^\$ expect: //')
+    where=${expect%% *}
+    text=${expect#* }
+    echo keep > "$T/out.dat"
+    "$BIN" --nastran "$f" -o "$T/out.dat" > /dev/null 2> "$T/err"
+    rc=$?
+    msg=$(head -1 "$T/err")
+    if [ $rc -ne 2 ]; then fail "nastran_bad_$(basename "$f" .bdf)" "exit $rc, not 2: $msg"; bad=$((bad + 1)); continue; fi
+    case "$msg" in
+        "$f:$where error: "*"$text"*) ;;
+        *) fail "nastran_bad_$(basename "$f" .bdf)" "expected $f:$where error: ...$text, got: $msg"; bad=$((bad + 1)); continue ;;
+    esac
+    if [ "$(cat "$T/out.dat")" != keep ] || [ "$(ls -A "$T" | grep -c '^\.out')" -ne 0 ]; then
+        fail "nastran_bad_$(basename "$f" .bdf)" "the output file was written or a temporary left"; bad=$((bad + 1)); continue
+    fi
+done
+check nastran_bad_models "[ $bad -eq 0 ] && [ $n -ge 30 ]" "$bad of $n malformed models not as expected"
+
+# The model is never overwritten by -o.
+cp tests/nastran/beam_modes.dat tests/nastran/cbar_cbeam.blk "$T/"
+"$BIN" --nastran "$T/beam_modes.dat" -o "$T/beam_modes.dat" > /dev/null 2> "$T/err"
+rc=$?
+check nastran_output_is_model "[ $rc -eq 2 ] && cmp -s '$T/beam_modes.dat' tests/nastran/beam_modes.dat" "exit $rc: $(cat "$T/err")"
