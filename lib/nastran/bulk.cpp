@@ -187,7 +187,10 @@ void readPbar(const RawCard& c, Model& m) {
     p.i2 = f.real(4, 0.0);
     p.j = f.real(5, 0.0);
     p.nsm = f.real(6, 0.0);
-    for (size_t i = 8; i < 18; ++i) f.real(i, 0.0);
+    for (size_t i = 8; i < 16; ++i) f.real(i, 0.0);
+    p.k1 = f.real(16, 0.0);   // blank: infinite shear stiffness (QRG PBAR)
+    p.k2 = f.real(17, 0.0);
+    if (p.k1 < 0 || p.k2 < 0) f.fail(p.k1 < 0 ? 16 : 17, "a shear factor must not be negative");
     p.i12 = f.real(18, 0.0);
     if (p.a < 0 || p.i1 < 0 || p.i2 < 0 || p.j < 0) f.failCard("A, I1, I2 and J must not be negative");
     f.noMore(19);
@@ -257,13 +260,32 @@ void readPbeam(const RawCard& c, Model& m) {
     p.j = f.real(6, 0.0);
     p.nsm = f.real(7, 0.0);
     if (p.a <= 0) f.fail(2, "the area must be positive");
-    // Line 2 is the stress recovery points of end A; any further line that
-    // changes the section (SO = YES/YESA at end B, K1/K2...) we take as uniform.
-    for (size_t i = 8; i < f.size(); ++i) {
-        if (f.blank(i)) continue;
-        if (parseNastranReal(f.text(i)) || f.text(i) == "YESA" || f.text(i) == "NO" || f.text(i) == "YES") continue;
-        f.fail(i, fmt::format("unexpected value \"{}\"", f.text(i)));
+    p.k1 = p.k2 = 1.0;   // QRG PBEAM defaults
+    // Line 2: stress points of end A; then station lines (SO in field 2), which
+    // must repeat end A (a uniform beam); then K1 K2 ...; then the offsets M, N.
+    const size_t lines = (f.size() + 7) / 8;
+    size_t l = 2;
+    const double endA[6] = {p.a, p.i1, p.i2, p.i12, p.j, p.nsm};
+    while (l < lines && (f.text(8 * l) == "YES" || f.text(8 * l) == "YESA" || f.text(8 * l) == "NO")) {
+        const std::string so = f.text(8 * l);
+        f.real(8 * l + 1);   // X/XB
+        for (size_t k = 0; k < 6; ++k)
+            if (!f.blank(8 * l + 2 + k) && f.real(8 * l + 2 + k) != endA[k])
+                f.fail(8 * l + 2 + k, "a tapered beam (a station that differs from end A) is not supported");
+        l += so == "YES" ? 2 : 1;
     }
+    if (l < lines) {
+        p.k1 = f.real(8 * l, 1.0);
+        p.k2 = f.real(8 * l + 1, 1.0);
+        for (size_t k = 2; k < 8; ++k) f.real(8 * l + k, 0.0);
+        ++l;
+    }
+    if (l < lines) {
+        for (size_t k = 0; k < 8; ++k)
+            if (f.real(8 * l + k, 0.0) != 0.0) f.unsupported(8 * l + k, "a neutral-axis or shear-centre offset");
+        ++l;
+    }
+    f.noMore(8 * l);
     p.loc = c.loc;
     insertUnique(m.properties, p.id, p, f, "property");
 }
@@ -443,7 +465,7 @@ void readParam(const RawCard& c, Model& m) {
 
 void readEigrl(const RawCard& c, Model& m) {
     const Fields f(c);
-    Eigen e;
+    EigenMethod e;
     e.type = c.name;
     e.sid = f.id(0);
     e.hasV1 = !f.blank(1);
@@ -459,7 +481,7 @@ void readEigrl(const RawCard& c, Model& m) {
 
 void readEigr(const RawCard& c, Model& m) {
     const Fields f(c);
-    Eigen e;
+    EigenMethod e;
     e.type = c.name;
     e.sid = f.id(0);
     e.hasV1 = !f.blank(2);

@@ -87,6 +87,7 @@ struct Property {              // PBAR, PBARL, PBEAM, PBEAML, PROD (section at e
     std::string type, shape;     // shape for PBARL/PBEAML
     int id = 0, mid = 0;
     double a = 0, i1 = 0, i2 = 0, i12 = 0, j = 0, nsm = 0;
+    double k1 = 0, k2 = 0;       // transverse-shear factors (0: no shear flexibility)
     std::vector<double> dims;
     Loc loc;
     int card = -1;               // index in Model::cards
@@ -143,7 +144,7 @@ struct Spc {
     bool inThruRange = false;    // SPC1 G1 THRU G2: GRIDs of the range that do not exist are skipped
 };
 
-struct Eigen {
+struct EigenMethod {
     std::string type;            // EIGRL or EIGR
     int sid = 0, nd = 0;
     double v1 = 0, v2 = 0;
@@ -166,7 +167,7 @@ struct Model {
     std::map<int, Rigid> rigids;
     std::vector<Spc> spcs;
     std::map<int, std::vector<int>> spcadd;
-    std::map<int, Eigen> eigen;
+    std::map<int, EigenMethod> eigen;
     std::map<std::string, std::string> params;   // name -> first value (upper case)
     std::optional<int> caseSpc, caseMethod;        // SPC = and METHOD = of case control
     Loc caseSpcLoc, caseMethodLoc;

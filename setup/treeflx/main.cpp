@@ -20,6 +20,7 @@
 #include "deck/format.hpp"
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
+#include "nastran/assembly.hpp"
 #include "nastran/bulk.hpp"
 #include "util/files.hpp"
 
@@ -70,8 +71,10 @@ model:
   --gstiff-nodes LIST   nodes that get point-load matrices, comma-separated
                         node numbers, or "none" (default: the tip node)
 NASTRAN model (manual/treeflx.md, "NASTRAN models"; in progress):
-  --nastran MODEL.bdf   read and check MODEL's bulk data and print its summary
-                        as comment lines (the modal solution is not built yet)
+  --nastran MODEL.bdf   read and check MODEL's bulk data, solve its modes and
+                        print the summary and frequencies as comment lines
+                        (with --modes N and --keep-rigid; the cards are not
+                        made yet)
 output:
   --body ID             body number on the cards (default 1)
   --first-node N        number of the root node (default 1)
@@ -320,7 +323,12 @@ void checkOutputPath(const Options& o) {
 int nastranMain(const Options& opts) {
     const std::string path = opts.values.at("nastran");
     for (const auto& [key, where] : opts.where)
-        if (key != "nastran") throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
+        if (key != "nastran" && key != "modes" && key != "keep-rigid")
+            throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
+    const Values v(opts);
+    const int modes = v.integer("modes", 0);
+    if (modes < 0) v.fail("modes", "must be 0 (all, or EIGRL ND) or more");
+    const bool keepRigid = v.flag("keep-rigid");
     std::error_code ec;
     if (!opts.output.empty() && std::filesystem::equivalent(path, opts.output, ec))
         throw UsageError(fmt::format("{}: the output would overwrite the NASTRAN model", opts.output));
@@ -332,14 +340,27 @@ int nastranMain(const Options& opts) {
         return 2;
     }
     for (const std::string& w : model.warnings) std::cerr << w << "\n";
-    const std::string text = tt::nastran::summary(model);
+    std::string text = tt::nastran::summary(model);
+    try {
+        const tt::nastran::Assembled a = tt::nastran::assemble(model);
+        const tt::nastran::ModalSolution sol = tt::nastran::solveModes(model, a, modes, keepRigid);
+        for (size_t i = 0; i < sol.eigenvalues.size(); ++i)
+            text += fmt::format("$ nastran: mode {} {:.6g} Hz (eigenvalue {:.7g})\n", i + 1,
+                                std::sqrt(sol.eigenvalues[i]) / (2 * M_PI), sol.eigenvalues[i]);
+    } catch (const tt::nastran::BulkError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const tt::nastran::SolveError& e) {
+        std::cerr << path << ": error: " << e.what() << "\n";
+        return 2;
+    }
     if (opts.output.empty()) std::cout << text;
     else if (const std::string err = tt::writeFileAtomic(opts.output, text); !err.empty()) {
         std::cerr << "treeflx: error: " << err << "\n";
         return 1;
     }
-    std::cerr << "treeflx: note: the bulk data was read and checked; NODE, MODE and SHAPE cards from a NASTRAN "
-                 "model are not made yet\n";
+    std::cerr << "treeflx: note: the model was read and its modes solved; NODE, MODE and SHAPE cards from a "
+                 "NASTRAN model are not made yet\n";
     return 0;
 }
 

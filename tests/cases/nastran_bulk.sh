@@ -25,6 +25,19 @@ check nastran_conm2 "grep -qx '\\\$ nastran: 1 CONM2' '$T/sum.dat'" "$(cat "$T/s
 check nastran_uset_warning "grep -q '^tests/nastran/beam_modes.dat:58:1: warning: USET: card not used by treeflx, ignored' '$T/err'" \
     "$(cat "$T/err")"
 
+# Its own modes: the f06 prints 4.566603E+02 and 3.554923E+03 cycles for modes 1 and 5.
+check nastran_mode1_f06 "grep -q '^\\\$ nastran: mode 1 456.66 Hz' '$T/sum.dat'" "$(grep mode "$T/sum.dat" | head -2)"
+check nastran_mode5_f06 "grep -q '^\\\$ nastran: mode 5 3554.92 Hz' '$T/sum.dat'" "$(grep mode "$T/sum.dat" | head -6)"
+
+# A structure with no constraint and no --keep-rigid: exit 2, says what to do.
+printf 'GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\nPBAR,1,1,1.,1.,1.,1.\nMAT1,1,1.e7,,0.3,1.\n' > "$T/free.bdf"
+"$BIN" --nastran "$T/free.bdf" -o "$T/free.out" > /dev/null 2> "$T/err"
+rc=$?
+check nastran_free_needs_keep_rigid "[ $rc -eq 2 ] && [ ! -e '$T/free.out' ] && grep -q 'rigid-body mode.*--keep-rigid' '$T/err'" "exit $rc: $(cat "$T/err")"
+"$BIN" --nastran "$T/free.bdf" --keep-rigid -o "$T/free.out" > /dev/null 2> "$T/err"
+rc=$?
+check nastran_free_keep_rigid "[ $rc -eq 0 ] && grep -q 'mode 1 0 Hz' '$T/free.out'" "exit $rc: $(cat "$T/err")"
+
 n=0; bad=0
 for f in tests/bad_nastran/*.bdf; do
     n=$((n + 1))
