@@ -22,6 +22,7 @@
 #include "flex/cards.hpp"
 #include "nastran/assembly.hpp"
 #include "nastran/bulk.hpp"
+#include "nastran/f06.hpp"
 #include "util/files.hpp"
 
 namespace {
@@ -75,6 +76,8 @@ NASTRAN model (manual/treeflx.md, "NASTRAN models"; in progress):
                         print the summary and frequencies as comment lines
                         (with --modes N and --keep-rigid; the cards are not
                         made yet)
+  --f06 RESULTS.f06     with --nastran: NASTRAN's own modes from RESULTS (the
+                        REAL EIGENVECTOR tables), checked against the model
 output:
   --body ID             body number on the cards (default 1)
   --first-node N        number of the root node (default 1)
@@ -106,7 +109,7 @@ const std::map<std::string, Kind>& optionKinds() {
         {"elements", Kind::Int}, {"modes", Kind::Int}, {"bc", Kind::Bc}, {"keep-rigid", Kind::Flag},
         {"axis", Kind::Vec3}, {"yref", Kind::Vec3}, {"origin", Kind::Vec3}, {"body", Kind::Int},
         {"first-node", Kind::Int}, {"zeta", Kind::Real}, {"with-body", Kind::Flag},
-        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}};
+        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}, {"f06", Kind::Path}};
     return kinds;
 }
 
@@ -323,11 +326,16 @@ void checkOutputPath(const Options& o) {
 int nastranMain(const Options& opts) {
     const std::string path = opts.values.at("nastran");
     for (const auto& [key, where] : opts.where)
-        if (key != "nastran" && key != "modes" && key != "keep-rigid")
+        if (key != "nastran" && key != "modes" && key != "keep-rigid" && key != "f06")
             throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
     const Values v(opts);
     const int modes = v.integer("modes", 0);
     if (modes < 0) v.fail("modes", "must be 0 (all, or EIGRL ND) or more");
+    if (v.has("f06") && !opts.output.empty()) {
+        std::error_code same;
+        if (std::filesystem::equivalent(v.text("f06"), opts.output, same))
+            throw UsageError(fmt::format("{}: the output would overwrite the f06", opts.output));
+    }
     const bool keepRigid = v.flag("keep-rigid");
     std::error_code ec;
     if (!opts.output.empty() && std::filesystem::equivalent(path, opts.output, ec))
@@ -343,7 +351,12 @@ int nastranMain(const Options& opts) {
     std::string text = tt::nastran::summary(model);
     try {
         const tt::nastran::Assembled a = tt::nastran::assemble(model);
-        const tt::nastran::ModalSolution sol = tt::nastran::solveModes(model, a, modes, keepRigid);
+        const tt::nastran::ModalSolution sol =
+            v.has("f06") ? tt::nastran::modesFromF06(model, a, tt::nastran::readF06(v.text("f06")), modes, keepRigid)
+                         : tt::nastran::solveModes(model, a, modes, keepRigid);
+        if (v.has("f06"))
+            text += fmt::format("$ nastran: modes from {}, unit modal mass with the bulk data's mass matrix\n",
+                                v.text("f06"));
         for (size_t i = 0; i < sol.eigenvalues.size(); ++i)
             text += fmt::format("$ nastran: mode {} {:.6g} Hz (eigenvalue {:.7g})\n", i + 1,
                                 std::sqrt(sol.eigenvalues[i]) / (2 * M_PI), sol.eigenvalues[i]);

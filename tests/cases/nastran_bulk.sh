@@ -29,6 +29,16 @@ check nastran_uset_warning "grep -q '^tests/nastran/beam_modes.dat:58:1: warning
 check nastran_mode1_f06 "grep -q '^\\\$ nastran: mode 1 456.66 Hz' '$T/sum.dat'" "$(grep mode "$T/sum.dat" | head -2)"
 check nastran_mode5_f06 "grep -q '^\\\$ nastran: mode 5 3554.92 Hz' '$T/sum.dat'" "$(grep mode "$T/sum.dat" | head -6)"
 
+# NASTRAN's own modes from the f06: its eigenvalues, checked against the model.
+"$BIN" --nastran tests/nastran/beam_modes.dat --f06 tests/nastran/beam_modes.f06 -o "$T/f06.dat" 2> "$T/err"
+rc=$?
+check nastran_f06_exit "[ $rc -eq 0 ]" "exit $rc: $(cat "$T/err")"
+check nastran_f06_mode1 "grep -q '^\\\$ nastran: mode 1 456.66 Hz (eigenvalue 8232777)' '$T/f06.dat'" "$(grep mode "$T/f06.dat" | head -2)"
+sed 's/^        3         3        2.824056E+08/        3         3        3.000000E+08/' tests/nastran/beam_modes.f06 > "$T/wrong.f06"
+"$BIN" --nastran tests/nastran/beam_modes.dat --f06 "$T/wrong.f06" -o "$T/wrong.dat" 2> "$T/err"
+rc=$?
+check nastran_f06_mismatch "[ $rc -eq 2 ] && [ ! -e '$T/wrong.dat' ] && grep -q 'mode 3: the Rayleigh quotient' '$T/err'" "exit $rc: $(cat "$T/err")"
+
 # A structure with no constraint and no --keep-rigid: exit 2, says what to do.
 printf 'GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\nPBAR,1,1,1.,1.,1.,1.\nMAT1,1,1.e7,,0.3,1.\n' > "$T/free.bdf"
 "$BIN" --nastran "$T/free.bdf" -o "$T/free.out" > /dev/null 2> "$T/err"
