@@ -21,6 +21,7 @@
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
 #include "nastran/assembly.hpp"
+#include "nastran/body.hpp"
 #include "nastran/bulk.hpp"
 #include "nastran/f06.hpp"
 #include "util/files.hpp"
@@ -72,10 +73,13 @@ model:
   --gstiff-nodes LIST   nodes that get point-load matrices, comma-separated
                         node numbers, or "none" (default: the tip node)
 NASTRAN model (manual/treeflx.md, "NASTRAN models"; in progress):
-  --nastran MODEL.bdf   read and check MODEL's bulk data, solve its modes and
-                        print the summary and frequencies as comment lines
-                        (with --modes N and --keep-rigid; the cards are not
-                        made yet)
+  --nastran MODEL.bdf   the FLEX body from a NASTRAN model: its bulk data read
+                        and checked, its modes solved, the summary as comment
+                        lines and one NODE per GRID (lumped mass only), MODE
+                        and SHAPE cards (with --modes N, --keep-rigid, --body,
+                        --zeta, --with-body)
+  --root GRID           with --nastran: the body frame origin (default: the
+                        GRID constrained in all six components)
   --f06 RESULTS.f06     with --nastran: NASTRAN's own modes from RESULTS (the
                         REAL EIGENVECTOR tables), checked against the model
 output:
@@ -109,7 +113,7 @@ const std::map<std::string, Kind>& optionKinds() {
         {"elements", Kind::Int}, {"modes", Kind::Int}, {"bc", Kind::Bc}, {"keep-rigid", Kind::Flag},
         {"axis", Kind::Vec3}, {"yref", Kind::Vec3}, {"origin", Kind::Vec3}, {"body", Kind::Int},
         {"first-node", Kind::Int}, {"zeta", Kind::Real}, {"with-body", Kind::Flag},
-        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}, {"f06", Kind::Path}};
+        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}, {"f06", Kind::Path}, {"root", Kind::Int}};
     return kinds;
 }
 
@@ -326,7 +330,8 @@ void checkOutputPath(const Options& o) {
 int nastranMain(const Options& opts) {
     const std::string path = opts.values.at("nastran");
     for (const auto& [key, where] : opts.where)
-        if (key != "nastran" && key != "modes" && key != "keep-rigid" && key != "f06")
+        if (key != "nastran" && key != "modes" && key != "keep-rigid" && key != "f06" && key != "body" &&
+            key != "root" && key != "with-body" && key != "zeta")
             throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
     const Values v(opts);
     const int modes = v.integer("modes", 0);
@@ -337,6 +342,10 @@ int nastranMain(const Options& opts) {
             throw UsageError(fmt::format("{}: the output would overwrite the f06", opts.output));
     }
     const bool keepRigid = v.flag("keep-rigid");
+    const int body = v.integer("body", 1);
+    if (body < 1) v.fail("body", "must be at least 1 (body 0 is the inertial frame)");
+    const double zeta = v.real("zeta", 0);
+    if (zeta < 0) v.fail("zeta", "must be 0 or more");
     std::error_code ec;
     if (!opts.output.empty() && std::filesystem::equivalent(path, opts.output, ec))
         throw UsageError(fmt::format("{}: the output would overwrite the NASTRAN model", opts.output));
@@ -360,6 +369,16 @@ int nastranMain(const Options& opts) {
         for (size_t i = 0; i < sol.eigenvalues.size(); ++i)
             text += fmt::format("$ nastran: mode {} {:.6g} Hz (eigenvalue {:.7g})\n", i + 1,
                                 std::sqrt(sol.eigenvalues[i]) / (2 * M_PI), sol.eigenvalues[i]);
+        text += tt::nastran::massSummary(a, model);
+        int root = v.integer("root", 0);
+        if (root && !model.grids.count(root)) v.fail("root", fmt::format("GRID {} is not in the model", root));
+        if (!root) root = tt::nastran::defaultRootGrid(model);
+        text += fmt::format("$ nastran: body frame origin at GRID {}, axes of the basic system\n",
+                            root ? std::to_string(root) : std::string("none (the basic origin)"));
+        const tt::flex::BeamModel flex = tt::nastran::toFlexModel(model, a, sol, root);
+        tt::ModelSpec spec;
+        tt::flex::addBeamToSpec(flex, body, zeta, v.flag("with-body"), spec);
+        text += tt::flex::writeFlexCards(spec);
     } catch (const tt::nastran::BulkError& e) {
         std::cerr << e.what() << "\n";
         return 2;
@@ -372,8 +391,6 @@ int nastranMain(const Options& opts) {
         std::cerr << "treeflx: error: " << err << "\n";
         return 1;
     }
-    std::cerr << "treeflx: note: the model was read and its modes solved; NODE, MODE and SHAPE cards from a "
-                 "NASTRAN model are not made yet\n";
     return 0;
 }
 
