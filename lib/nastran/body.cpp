@@ -38,6 +38,15 @@ void checkNodeLumped(const Assembled& a) {
                                              "mass, a CONM2 offset, CONM1 or CMASS couple its DOFs): NODE cards "
                                              "cannot carry it; the modal-integral cards that would are not made yet",
                                              a.gridIds[i]));
+            // A rigid node's inertia obeys the triangle inequality; a CBEAM's lumped
+            // torsional inertia alone (no bending part) does not.
+            const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(blk.bottomRightCorner<3, 3>()).eigenvalues();
+            if (p(2) > p(0) + p(1) + tol)
+                throw SolveError(fmt::format("the lumped inertia at GRID {} (principal {:.6g}, {:.6g}, {:.6g}) is not "
+                                             "that of a rigid body (a CBEAM's lumped torsional inertia without bending "
+                                             "inertia): NODE cards cannot carry it; the modal-integral cards that "
+                                             "would are not made yet (a CBAR has no lumped rotational inertia)",
+                                             a.gridIds[i], p(0), p(1), p(2)));
         }
 }
 

@@ -27,8 +27,15 @@ TEST_CASE("nastran body: rigid-body mass equals NASTRAN's grid point weight gene
     CHECK_MESSAGE(s.find("IXX 0.003765757 IYY 0.2607945 IZZ 0.2607945") != std::string::npos, s);
 }
 
+TEST_CASE("nastran body: a CBEAM's lumped torsional inertia alone is no rigid node inertia: an error") {
+    const Model m = readBulk("tests/nastran/beam_modes.dat");   // element 10 is a CBEAM
+    const Assembled a = assemble(m);
+    const ModalSolution s = solveModes(m, a, 0, false);
+    CHECK_THROWS_WITH_AS(toFlexModel(m, a, s, 1), doctest::Contains("GRID 10"), SolveError);
+}
+
 TEST_CASE("nastran body: the node data carries the FE mass (unit modal mass of every mode)") {
-    const Model m = readBulk("tests/nastran/beam_modes.dat");
+    const Model m = readBulk("tests/nastran/cbar_only.dat");
     const Assembled a = assemble(m);
     const ModalSolution s = solveModes(m, a, 0, false);
     CHECK(defaultRootGrid(m) == 1);
@@ -39,7 +46,9 @@ TEST_CASE("nastran body: the node data carries the FE mass (unit modal mass of e
     for (double x : b.mass) total += x;
     CHECK(total == doctest::Approx(7.4851e-4 * M_PI * 10 + 2.59e-3).epsilon(1e-12));
     CHECK(b.position[10].x() == 10.0);   // GRID 11, from the root GRID 1
+    // Bending does not see the CBEAM's torsional inertia: the f06's first modes.
     CHECK(b.modes[0].freqHz == doctest::Approx(4.566603E+02).epsilon(1e-6));
+    CHECK(b.modes[2].freqHz == doctest::Approx(2.674588E+03).epsilon(1e-6));
 }
 
 TEST_CASE("nastran body: consistent mass cannot be carried by NODE cards (yet): an error saying so") {
