@@ -255,12 +255,36 @@ std::set<int> activeSpcSets(const Model& m) {
     return sets;
 }
 
+// Rigid elements in an order where each one's independent GRID is final
+// (made dependent, if at all, by an element already processed): chains of
+// RBE2/RBAR in any card order; a cycle is an error.
+std::vector<const Rigid*> rigidOrder(const Model& m) {
+    std::vector<const Rigid*> left, done;
+    for (const auto& [id, r] : m.rigids) left.push_back(&r);
+    while (!left.empty()) {
+        std::vector<const Rigid*> next;
+        for (const Rigid* r : left) {
+            bool waits = false;
+            for (const Rigid* o : left)
+                if (o != r && std::find(o->dependent.begin(), o->dependent.end(), r->gn) != o->dependent.end())
+                    waits = true;
+            (waits ? next : done).push_back(r);
+        }
+        if (next.size() == left.size())
+            Fields(m.cards[left.front()->card]).fail(1, "rigid elements make each other's GRIDs dependent in a cycle: "
+                                                       "some GRID must stay independent");
+        left = next;
+    }
+    return done;
+}
+
 // g-set → independent set: u_g = T u_n (rigid elements); columns of T are the independent DOFs.
 MatrixXd rigidTransform(const Model& m, const Assembled& a, std::vector<bool>& dependent) {
     const int n = int(a.K.rows());
     dependent.assign(n, false);
     MatrixXd t = MatrixXd::Identity(n, n);
-    for (const auto& [id, r] : m.rigids) {
+    for (const Rigid* rp : rigidOrder(m)) {
+        const Rigid& r = *rp;
         const int gi = a.gridIndex.at(r.gn);
         const Vector3d xn = vec(m.grids.at(r.gn).basic);
         for (int g : r.dependent) {

@@ -80,6 +80,8 @@ NASTRAN model (manual/treeflx.md, "NASTRAN models"; in progress):
                         --zeta, --with-body)
   --root GRID           with --nastran: the body frame origin (default: the
                         GRID constrained in all six components)
+  --check               with --nastran: write the summary and the modes only,
+                        no cards (a model NODE cards cannot carry is no error)
   --f06 RESULTS.f06     with --nastran: NASTRAN's own modes from RESULTS (the
                         REAL EIGENVECTOR tables), checked against the model
 output:
@@ -113,7 +115,7 @@ const std::map<std::string, Kind>& optionKinds() {
         {"elements", Kind::Int}, {"modes", Kind::Int}, {"bc", Kind::Bc}, {"keep-rigid", Kind::Flag},
         {"axis", Kind::Vec3}, {"yref", Kind::Vec3}, {"origin", Kind::Vec3}, {"body", Kind::Int},
         {"first-node", Kind::Int}, {"zeta", Kind::Real}, {"with-body", Kind::Flag},
-        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}, {"f06", Kind::Path}, {"root", Kind::Int}};
+        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}, {"f06", Kind::Path}, {"root", Kind::Int}, {"check", Kind::Flag}};
     return kinds;
 }
 
@@ -331,7 +333,7 @@ int nastranMain(const Options& opts) {
     const std::string path = opts.values.at("nastran");
     for (const auto& [key, where] : opts.where)
         if (key != "nastran" && key != "modes" && key != "keep-rigid" && key != "f06" && key != "body" &&
-            key != "root" && key != "with-body" && key != "zeta")
+            key != "root" && key != "with-body" && key != "zeta" && key != "check")
             throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
     const Values v(opts);
     const int modes = v.integer("modes", 0);
@@ -375,6 +377,14 @@ int nastranMain(const Options& opts) {
         if (!root) root = tt::nastran::defaultRootGrid(model);
         text += fmt::format("$ nastran: body frame origin at GRID {}, axes of the basic system\n",
                             root ? std::to_string(root) : std::string("none (the basic origin)"));
+        if (v.flag("check")) {
+            if (opts.output.empty()) std::cout << text;
+            else if (const std::string err = tt::writeFileAtomic(opts.output, text); !err.empty()) {
+                std::cerr << "treeflx: error: " << err << "\n";
+                return 1;
+            }
+            return 0;
+        }
         const tt::flex::BeamModel flex = tt::nastran::toFlexModel(model, a, sol, root);
         tt::ModelSpec spec;
         tt::flex::addBeamToSpec(flex, body, zeta, v.flag("with-body"), spec);

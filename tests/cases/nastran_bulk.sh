@@ -15,7 +15,7 @@ pass() { echo "PASS $1"; }
 fail() { echo "FAIL $1: $2"; }
 check() { if eval "$2"; then pass "$1"; else fail "$1" "$3"; fi; }
 
-"$BIN" --nastran tests/nastran/beam_modes.dat -o "$T/sum.dat" 2> "$T/err"
+"$BIN" --nastran tests/nastran/beam_modes.dat --check -o "$T/sum.dat" 2> "$T/err"
 rc=$?
 check nastran_good_exit "[ $rc -eq 0 ]" "exit $rc: $(head -3 "$T/err")"
 check nastran_grids "grep -qx '\\\$ nastran: 12 GRIDs' '$T/sum.dat'" "$(cat "$T/sum.dat")"
@@ -30,7 +30,7 @@ check nastran_mode1_f06 "grep -q '^\\\$ nastran: mode 1 456.66 Hz' '$T/sum.dat'"
 check nastran_mode5_f06 "grep -q '^\\\$ nastran: mode 5 3554.92 Hz' '$T/sum.dat'" "$(grep mode "$T/sum.dat" | head -6)"
 
 # NASTRAN's own modes from the f06: its eigenvalues, checked against the model.
-"$BIN" --nastran tests/nastran/beam_modes.dat --f06 tests/nastran/beam_modes.f06 -o "$T/f06.dat" 2> "$T/err"
+"$BIN" --nastran tests/nastran/beam_modes.dat --f06 tests/nastran/beam_modes.f06 --check -o "$T/f06.dat" 2> "$T/err"
 rc=$?
 check nastran_f06_exit "[ $rc -eq 0 ]" "exit $rc: $(cat "$T/err")"
 check nastran_f06_mode1 "grep -q '^\\\$ nastran: mode 1 456.66 Hz (eigenvalue 8232777)' '$T/f06.dat'" "$(grep mode "$T/f06.dat" | head -2)"
@@ -38,6 +38,12 @@ sed 's/^        3         3        2.824056E+08/        3         3        3.000
 "$BIN" --nastran tests/nastran/beam_modes.dat --f06 "$T/wrong.f06" -o "$T/wrong.dat" 2> "$T/err"
 rc=$?
 check nastran_f06_mismatch "[ $rc -eq 2 ] && [ ! -e '$T/wrong.dat' ] && grep -q 'mode 3: the Rayleigh quotient' '$T/err'" "exit $rc: $(cat "$T/err")"
+
+# Without --check the cards are made, and this model's CBEAM lumped torsional
+# inertia (no bending inertia) is no rigid node inertia: exit 2, nothing written.
+"$BIN" --nastran tests/nastran/beam_modes.dat -o "$T/cards.dat" 2> "$T/err"
+rc=$?
+check nastran_cbeam_inertia_refused "[ $rc -eq 2 ] && [ ! -e '$T/cards.dat' ] && grep -q 'GRID 10.*not that of a rigid body' '$T/err'" "exit $rc: $(cat "$T/err")"
 
 # A structure with no constraint and no --keep-rigid: exit 2, says what to do.
 printf 'GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nCBAR,1,1,1,2,0.,1.,0.\nPBAR,1,1,1.,1.,1.,1.\nMAT1,1,1.e7,,0.3,1.\n' > "$T/free.bdf"

@@ -102,6 +102,17 @@ TEST_CASE("nastran modes: an RBE2 carries a mass exactly as the same mass offset
     for (int i = 0; i < 8; ++i) CHECK(viaRbe2.eigenvalues[i] == doctest::Approx(offset.eigenvalues[i]).epsilon(1e-9));
 }
 
+TEST_CASE("nastran modes: a chain of RBE2s in any card order equals one RBE2") {
+    const std::string beam = cantilever(4, 2.0, "PBAR,1,1,1.-4,1.-9,4.-9,1.-9\n", "MAT1,1,7.e10,,0.33,2700.\n",
+                                        "GRID,50,,2.5,0.3,0.\nGRID,51,,3.,0.,0.2\nCONM2,70,51,,0.4\n");
+    const ModalSolution one = solve(beam + "RBE2,60,5,123456,50,51\n", 6);
+    // RBE2 61 hangs GRID 51 on GRID 50, which RBE2 62 (a later card) hangs on GRID 5.
+    const ModalSolution chain = solve(beam + "RBE2,61,50,123456,51\nRBE2,62,5,123456,50\n", 6);
+    REQUIRE(chain.eigenvalues.size() == 6);
+    for (int i = 0; i < 6; ++i) CHECK(chain.eigenvalues[i] == doctest::Approx(one.eigenvalues[i]).epsilon(1e-9));
+    CHECK_THROWS_AS(solve(beam + "RBE2,61,50,123456,51\nRBE2,62,51,123456,50\n", 6), BulkError);
+}
+
 TEST_CASE("nastran modes: a free beam's rigid-body modes, kept with keepRigid, an error without") {
     std::string free = cantilever(4, 2.0, "PBAR,1,1,1.-4,1.-9,4.-9,1.-9\n", "MAT1,1,7.e10,,0.33,2700.\n", "");
     free = free.substr(free.find('\n') + 1);   // no SPC1
