@@ -85,7 +85,7 @@ public:
     }
     std::string fieldName(size_t i) const {
         const std::string n = i < names_.size() ? names_[i] : "";
-        return fmt::format("field {}{}", i % 8 + 2 + (i >= 8 ? 0 : 0), n.empty() ? std::string() : " (" + n + ")");
+        return fmt::format("field {}{}", i % 8 + 2, n.empty() ? std::string() : " (" + n + ")");
     }
     [[noreturn]] void fail(size_t i, const std::string& msg) const {
         std::string head = c_.name;

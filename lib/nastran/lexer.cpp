@@ -216,8 +216,6 @@ private:
         c.data = lf.data;
         pending_ = c;
         pendingMark_ = lf.last;
-        pendingLarge_ = lf.large;
-        halfLine_ = lf.large;   // a large-field card needs its second half
     }
 
     void continueCard(const LineFields& lf) {
@@ -231,7 +229,6 @@ private:
                                         pending_->name, lf.first.text, pendingMark_.text, pendingMark_.loc.line,
                                         pendingMark_.loc.col));
         pending_->data.insert(pending_->data.end(), lf.data.begin(), lf.data.end());
-        halfLine_ = lf.large ? !halfLine_ : false;
         pendingMark_ = lf.last;
     }
 
@@ -247,7 +244,6 @@ private:
     CaseControl& cc_;
     std::optional<RawCard> pending_;
     RawField pendingMark_;
-    bool pendingLarge_ = false, halfLine_ = false;
     int depth_ = 0;
 };
 
@@ -258,7 +254,6 @@ std::optional<double> parseNastranReal(std::string_view t) {
     if (s.empty()) return std::nullopt;
     size_t i = 0;
     if (s[i] == '+' || s[i] == '-') ++i;
-    const size_t mant0 = i;
     bool dot = false, digits = false;
     for (; i < s.size() && (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.'); ++i) {
         if (s[i] == '.') { if (dot) return std::nullopt; dot = true; }
@@ -277,7 +272,6 @@ std::optional<double> parseNastranReal(std::string_view t) {
             if (!std::isdigit(static_cast<unsigned char>(s[m]))) return std::nullopt;
         norm += "E" + s.substr(e);
     }
-    (void)mant0;
     char* end = nullptr;
     const double v = std::strtod(norm.c_str(), &end);
     if (end != norm.c_str() + norm.size() || !std::isfinite(v)) return std::nullopt;
