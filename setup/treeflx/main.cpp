@@ -20,6 +20,10 @@
 #include "util/format.hpp"
 #include "flex/beam.hpp"
 #include "flex/cards.hpp"
+#include "nastran/assembly.hpp"
+#include "nastran/body.hpp"
+#include "nastran/bulk.hpp"
+#include "nastran/f06.hpp"
 #include "util/files.hpp"
 
 namespace {
@@ -68,6 +72,18 @@ model:
                         accelerating beam)
   --gstiff-nodes LIST   nodes that get point-load matrices, comma-separated
                         node numbers, or "none" (default: the tip node)
+NASTRAN model (manual/treeflx.md, "NASTRAN models"; in progress):
+  --nastran MODEL.bdf   the FLEX body from a NASTRAN model: its bulk data read
+                        and checked, its modes solved, the summary as comment
+                        lines and one NODE per GRID (lumped mass only), MODE
+                        and SHAPE cards (with --modes N, --keep-rigid, --body,
+                        --zeta, --with-body)
+  --root GRID           with --nastran: the body frame origin (default: the
+                        GRID constrained in all six components)
+  --check               with --nastran: write the summary and the modes only,
+                        no cards (a model NODE cards cannot carry is no error)
+  --f06 RESULTS.f06     with --nastran: NASTRAN's own modes from RESULTS (the
+                        REAL EIGENVECTOR tables), checked against the model
 output:
   --body ID             body number on the cards (default 1)
   --first-node N        number of the root node (default 1)
@@ -88,7 +104,7 @@ struct Options {
     std::string input, output;
 };
 
-enum class Kind { Real, Int, Vec3, Inertia, Bc, Flag, IntList };
+enum class Kind { Real, Int, Vec3, Inertia, Bc, Flag, IntList, Path };
 
 const std::map<std::string, Kind>& optionKinds() {
     static const std::map<std::string, Kind> kinds = {
@@ -99,7 +115,7 @@ const std::map<std::string, Kind>& optionKinds() {
         {"elements", Kind::Int}, {"modes", Kind::Int}, {"bc", Kind::Bc}, {"keep-rigid", Kind::Flag},
         {"axis", Kind::Vec3}, {"yref", Kind::Vec3}, {"origin", Kind::Vec3}, {"body", Kind::Int},
         {"first-node", Kind::Int}, {"zeta", Kind::Real}, {"with-body", Kind::Flag},
-        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}};
+        {"geometric", Kind::Flag}, {"gstiff-nodes", Kind::IntList}, {"nastran", Kind::Path}, {"f06", Kind::Path}, {"root", Kind::Int}, {"check", Kind::Flag}};
     return kinds;
 }
 
@@ -311,6 +327,83 @@ void checkOutputPath(const Options& o) {
         throw UsageError(fmt::format("{}: the output would overwrite the input file", o.output));
 }
 
+// --nastran: the bulk data read and checked (status 2 and nothing written at
+// the first error), its summary written.
+int nastranMain(const Options& opts) {
+    const std::string path = opts.values.at("nastran");
+    for (const auto& [key, where] : opts.where)
+        if (key != "nastran" && key != "modes" && key != "keep-rigid" && key != "f06" && key != "body" &&
+            key != "root" && key != "with-body" && key != "zeta" && key != "check")
+            throw UsageError(fmt::format("--{}: not used with --nastran (yet)", key));
+    const Values v(opts);
+    const int modes = v.integer("modes", 0);
+    if (modes < 0) v.fail("modes", "must be 0 (all, or EIGRL ND) or more");
+    if (v.has("f06") && !opts.output.empty()) {
+        std::error_code same;
+        if (std::filesystem::equivalent(v.text("f06"), opts.output, same))
+            throw UsageError(fmt::format("{}: the output would overwrite the f06", opts.output));
+    }
+    const bool keepRigid = v.flag("keep-rigid");
+    const int body = v.integer("body", 1);
+    if (body < 1) v.fail("body", "must be at least 1 (body 0 is the inertial frame)");
+    const double zeta = v.real("zeta", 0);
+    if (zeta < 0) v.fail("zeta", "must be 0 or more");
+    std::error_code ec;
+    if (!opts.output.empty() && std::filesystem::equivalent(path, opts.output, ec))
+        throw UsageError(fmt::format("{}: the output would overwrite the NASTRAN model", opts.output));
+    tt::nastran::Model model;
+    try {
+        model = tt::nastran::readBulk(path);
+    } catch (const tt::nastran::BulkError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+    for (const std::string& w : model.warnings) std::cerr << w << "\n";
+    std::string text = tt::nastran::summary(model);
+    try {
+        const tt::nastran::Assembled a = tt::nastran::assemble(model);
+        const tt::nastran::ModalSolution sol =
+            v.has("f06") ? tt::nastran::modesFromF06(model, a, tt::nastran::readF06(v.text("f06")), modes, keepRigid)
+                         : tt::nastran::solveModes(model, a, modes, keepRigid);
+        if (v.has("f06"))
+            text += fmt::format("$ nastran: modes from {}, unit modal mass with the bulk data's mass matrix\n",
+                                v.text("f06"));
+        for (size_t i = 0; i < sol.eigenvalues.size(); ++i)
+            text += fmt::format("$ nastran: mode {} {:.6g} Hz (eigenvalue {:.7g})\n", i + 1,
+                                std::sqrt(sol.eigenvalues[i]) / (2 * M_PI), sol.eigenvalues[i]);
+        text += tt::nastran::massSummary(a, model);
+        int root = v.integer("root", 0);
+        if (root && !model.grids.count(root)) v.fail("root", fmt::format("GRID {} is not in the model", root));
+        if (!root) root = tt::nastran::defaultRootGrid(model);
+        text += fmt::format("$ nastran: body frame origin at GRID {}, axes of the basic system\n",
+                            root ? std::to_string(root) : std::string("none (the basic origin)"));
+        if (v.flag("check")) {
+            if (opts.output.empty()) std::cout << text;
+            else if (const std::string err = tt::writeFileAtomic(opts.output, text); !err.empty()) {
+                std::cerr << "treeflx: error: " << err << "\n";
+                return 1;
+            }
+            return 0;
+        }
+        const tt::flex::BeamModel flex = tt::nastran::toFlexModel(model, a, sol, root);
+        tt::ModelSpec spec;
+        tt::flex::addBeamToSpec(flex, body, zeta, v.flag("with-body"), spec);
+        text += tt::flex::writeFlexCards(spec);
+    } catch (const tt::nastran::BulkError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const tt::nastran::SolveError& e) {
+        std::cerr << path << ": error: " << e.what() << "\n";
+        return 2;
+    }
+    if (opts.output.empty()) std::cout << text;
+    else if (const std::string err = tt::writeFileAtomic(opts.output, text); !err.empty()) {
+        std::cerr << "treeflx: error: " << err << "\n";
+        return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 static int programMain(int argc, char** argv) {
@@ -320,6 +413,10 @@ static int programMain(int argc, char** argv) {
         bool help = false;
         opts = parseArgs(argc, argv, help);
         if (help) { std::cout << kUsage; return 0; }
+        if (opts.values.count("nastran")) {
+            checkOutputPath(opts);
+            return nastranMain(opts);
+        }
         job = buildJob(opts);
         checkOutputPath(opts);
     } catch (const UsageError& e) {
