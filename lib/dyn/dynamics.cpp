@@ -658,17 +658,53 @@ bool geometricStiffness(const Model& m, Workspace& ws) {
     return false;
 }
 
-bool evaluateDynamics(const Model& m, double t, const double* q, const double* u, Workspace& ws) {
+DynStatus fwdPosition(const Model& m, double t, const double* q, const double* u, Workspace& ws) {
     kinematics(m, t, q, u, ws);
-    applyForces(m, ws);
+    // A modal model deflected beyond the size of its body has left its range (a
+    // diverging run would otherwise crawl on until the state overflows).
+    for (size_t k = 0; k < m.bodies.size(); ++k) {
+        const Body& b = m.bodies[k];
+        if (b.nmodes > 0 && b.size > 0 && ws.bodies[k].maxDeflection > b.size)
+            return {DynStatus::Code::DeflectionOutOfRange, -1, static_cast<int>(k)};
+    }
+    return {};
+}
+
+namespace {
+
+DynStatus solveWith(const Model& m, Workspace& ws, DynSolver solver) {
+    switch (solver) {
+    case DynSolver::Cholesky:
+        if (solveAccelerations(m, ws)) return {};
+        if (ws.llt.status() == Cholesky::Status::NotPositive)
+            return {DynStatus::Code::NotPositiveDefinite, static_cast<int>(ws.llt.failedPivot()), -1};
+        return {DynStatus::Code::NonFinite, -1, -1};
+    }
+    return {DynStatus::Code::NonFinite, -1, -1};
+}
+
+}  // namespace
+
+DynStatus fwdAcceleration(const Model& m, Workspace& ws, DynSolver solver) {
     compositeInertia(m, ws);
     massMatrix(m, ws);
     generalizedForces(m, ws);
-    if (!solveAccelerations(m, ws)) return false;
+    if (DynStatus s = solveWith(m, ws, solver); !s.ok()) return s;
     accelerations(m, ws);
-    if (m.hasGeomStiff && !geometricStiffness(m, ws)) return false;
+    if (m.hasGeomStiff && !geometricStiffness(m, ws)) return {DynStatus::Code::GeomStiffDiverged, -1, -1};
     if (m.hasPrescribed) drivingForces(m, ws);
-    return true;
+    return {};
+}
+
+DynStatus forwardDynamics(const Model& m, double t, const double* q, const double* u, Workspace& ws,
+                          DynSolver solver) {
+    if (DynStatus s = fwdPosition(m, t, q, u, ws); !s.ok()) return s;
+    applyForces(m, ws);
+    return fwdAcceleration(m, ws, solver);
+}
+
+bool evaluateDynamics(const Model& m, double t, const double* q, const double* u, Workspace& ws) {
+    return forwardDynamics(m, t, q, u, ws).ok();
 }
 
 void coordinateRates(const Model& m, double t, const double* q, const double* u, double* qdot,

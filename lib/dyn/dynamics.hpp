@@ -50,7 +50,36 @@ void drivingForces(const Model& m, Workspace& ws);
 // false when the iteration does not converge.
 bool geometricStiffness(const Model& m, Workspace& ws);
 
-// Everything above, in order: ws.udot holds u̇. false as solveAccelerations.
+// The pipeline in stages, as MuJoCo's mj_fwdPosition / mj_fwdActuation /
+// mj_fwdAcceleration: fwdPosition, then applyForces and whatever the caller
+// applies (devices, controller: applyWrench), then fwdAcceleration. The
+// program (sim/simulate.cpp) and evaluateDynamics run these same stages.
+struct DynStatus {
+    enum class Code {
+        Ok,
+        NotPositiveDefinite,    // M not positive definite: `speed` is the speed whose pivot failed
+        NonFinite,              // M, f or u̇ not finite (the state or a force became NaN or Inf)
+        GeomStiffDiverged,      // the geometric-stiffness iteration did not converge
+        DeflectionOutOfRange,   // body index `body`: elastic deflection beyond its size
+    };
+    Code code = Code::Ok;
+    int speed = -1;
+    int body = -1;
+    bool ok() const { return code == Code::Ok; }
+};
+// The solver behind fwdAcceleration's M u̇ = f (a second one slots in here).
+enum class DynSolver { Cholesky };
+
+// Kinematics at (t, q, u) and the range check of modal bodies.
+DynStatus fwdPosition(const Model& m, double t, const double* q, const double* u, Workspace& ws);
+// After the forces: composite inertias, M, f, the solve, accelerations,
+// geometric stiffness and prescribed-DOF driving forces; ws.udot holds u̇.
+DynStatus fwdAcceleration(const Model& m, Workspace& ws, DynSolver solver = DynSolver::Cholesky);
+// fwdPosition, applyForces, fwdAcceleration: the model's own forces only.
+DynStatus forwardDynamics(const Model& m, double t, const double* q, const double* u, Workspace& ws,
+                          DynSolver solver = DynSolver::Cholesky);
+
+// forwardDynamics(...).ok(): ws.udot holds u̇.
 bool evaluateDynamics(const Model& m, double t, const double* q, const double* u, Workspace& ws);
 
 // q̇ from the speeds (gimbal/translation rates, Euler-parameter rates with a

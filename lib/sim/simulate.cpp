@@ -66,6 +66,27 @@ std::string solveFailure(const Model& m, const Workspace& ws, double t) {
     return fmt::format("non-finite accelerations at t = {}: {} (the state or the forces became NaN or Inf)", t, what);
 }
 
+// The message of a failed dynamics stage at t: what failed, where, and what to do.
+std::string dynFailure(const Model& m, const Workspace& ws, const DynStatus& st, double t) {
+    switch (st.code) {
+    case DynStatus::Code::Ok: return {};
+    case DynStatus::Code::NotPositiveDefinite:
+    case DynStatus::Code::NonFinite: return solveFailure(m, ws, t);
+    case DynStatus::Code::GeomStiffDiverged:
+        return fmt::format("the geometric-stiffness loads did not converge at t = {} (the accelerations depend "
+                           "on the deflection too strongly: the elastic deflection is too large for the linear "
+                           "geometric stiffness model, or GSTIFF values are wrong)", t);
+    case DynStatus::Code::DeflectionOutOfRange: {
+        const Body& b = m.bodies[static_cast<size_t>(st.body)];
+        return fmt::format("body {}: elastic deflection {:.4g} m exceeds the body's size {:.4g} m, so the "
+                           "linear modal model is out of its range (the motion diverged; a spinning or "
+                           "accelerating body may need geometric stiffness: GSTIFF cards, treeflx --geometric)",
+                           b.id, ws.bodies[static_cast<size_t>(st.body)].maxDeflection, b.size);
+    }
+    }
+    return {};
+}
+
 }  // namespace
 
 void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags, UserLoading loading) {
@@ -190,18 +211,9 @@ bool Plant::evaluate(double t, const double* y) {
     ws_.side = side;
     for (size_t i = 0; i < m.funcs.size(); ++i) funcs_[i] = m.funcs[i].eval(t, side).v;
     for (int pass = 0;; ++pass) {
-        kinematics(m, t, q, u, ws_);
-        // A modal model deflected beyond the size of its body has left its range (a
-        // diverging run would otherwise crawl on until the state overflows).
-        for (size_t k = 0; k < m.bodies.size(); ++k) {
-            const Body& b = m.bodies[k];
-            if (b.nmodes > 0 && b.size > 0 && ws_.bodies[k].maxDeflection > b.size) {
-                failure = fmt::format("body {}: elastic deflection {:.4g} m exceeds the body's size {:.4g} m, so the "
-                                      "linear modal model is out of its range (the motion diverged; a spinning or "
-                                      "accelerating body may need geometric stiffness: GSTIFF cards, treeflx --geometric)",
-                                      b.id, ws_.bodies[k].maxDeflection, b.size);
-                return false;
-            }
+        if (const DynStatus st = fwdPosition(m, t, q, u, ws_); !st.ok()) {
+            failure = dynFailure(m, ws_, st, t);
+            return false;
         }
         applyForces(m, ws_);
         ws_.appliedPower = 0;
@@ -212,21 +224,10 @@ bool Plant::evaluate(double t, const double* y) {
         }
         for (size_t i = 0; i < dev_.actuators.size(); ++i) applied_[i] = applied(i, y);
         applyActuators(m, dev_, applied_.data(), ws_);
-        compositeInertia(m, ws_);
-        massMatrix(m, ws_);
-        generalizedForces(m, ws_);
-        if (!solveAccelerations(m, ws_)) {
-            failure = solveFailure(m, ws_, t);
+        if (const DynStatus st = fwdAcceleration(m, ws_, DynSolver::Cholesky); !st.ok()) {
+            failure = dynFailure(m, ws_, st, t);
             return false;
         }
-        accelerations(m, ws_);
-        if (m.hasGeomStiff && !geometricStiffness(m, ws_)) {
-            failure = fmt::format("the geometric-stiffness loads did not converge at t = {} (the accelerations depend "
-                                  "on the deflection too strongly: the elastic deflection is too large for the linear "
-                                  "geometric stiffness model, or GSTIFF values are wrong)", t);
-            return false;
-        }
-        if (m.hasPrescribed) drivingForces(m, ws_);
         if (hasAccel_) measureSensors(m, dev_, ws_, y + layout_.iDev, true, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
         if (ctrl_ && inputMode != InputMode::Open) commands(t, y, commands_, true);
         if (pass == accelPasses_) break;
