@@ -117,7 +117,10 @@ void jacobians(Evaluator& ev, const std::vector<double>& y0, const std::vector<d
 
 }  // namespace
 
-LinearModel linearize(const ModelSpec& spec, Plant& plant, double t, const std::vector<double>& y0) {
+LinearModel linearize(const ModelSpec& spec, const Plant& live, double t, const std::vector<double>& y0) {
+    // Its own copy: the perturbed evaluations, the input switches and a failure
+    // stay in it, and the live run goes on from exactly where it was.
+    Plant plant = live;
     LinearModel lm;
     const Model& m = plant.model();
     if (spec.linear) {
@@ -140,7 +143,6 @@ LinearModel linearize(const ModelSpec& spec, Plant& plant, double t, const std::
     plant.side = FuncGen::Side::Right;
     plant.evaluate(t, y0.data());
     std::vector<double> u0(dev.actuators.size(), 0.0);
-    const Plant::InputMode saved = plant.inputMode;
     plant.inputMode = lm.mode == LinearMode::Open ? Plant::InputMode::Open : Plant::InputMode::Closed;
     plant.setUnsaturated(true);
     plant.commandInput = u0;
@@ -148,16 +150,11 @@ LinearModel linearize(const ModelSpec& spec, Plant& plant, double t, const std::
     Eigen::MatrixXd J, Jr, J2, Jr2;
     jacobians(ev, y0, u0, lm.delta, J, Jr);
     jacobians(ev, y0, u0, lm.delta / 2, J2, Jr2);
-    plant.inputMode = saved;
-    plant.setUnsaturated(false);
     if (!ev.ok || !J.allFinite() || !Jr.allFinite())
         lm.failure = fmt::format("{} (DELTA = {:g}: a smaller DELTA keeps the perturbed states nearer the nominal one)",
                                  plant.failure.empty() ? "the right-hand side is not finite near the nominal state"
                                                        : "a perturbed evaluation failed: " + plant.failure,
                                  lm.delta);
-    // the run goes on from the nominal state: leave the plant as it was there
-    plant.side = FuncGen::Side::Right;
-    plant.evaluate(t, y0.data());
     if (!lm.failure.empty()) return lm;
     const double scale = std::max({1.0, J.cwiseAbs().maxCoeff(), Jr.size() ? Jr.cwiseAbs().maxCoeff() : 0.0});
     lm.truncationError = std::max((J - J2).cwiseAbs().maxCoeff(), Jr.size() ? (Jr - Jr2).cwiseAbs().maxCoeff() : 0.0) / scale;

@@ -89,72 +89,92 @@ std::string dynFailure(const Model& m, const Workspace& ws, const DynStatus& st,
 
 }  // namespace
 
-void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags, UserLoading loading) {
-    (void)Controller::build(spec, sensorIds(spec), actuatorIds(spec), plantFeedthrough(m, buildDevices(spec, m)), diags,
-                            loading);
-}
-
-Plant::Plant(const ModelSpec& spec, const Model& m) : model_(m), ws_(m), dev_(buildDevices(spec, m)) {
-    Diagnostics ignored;
+std::shared_ptr<const SimModel> buildSimModel(const ModelSpec& spec, const Model& m, Diagnostics& diags,
+                                              UserLoading loading) {
+    auto sm = std::make_shared<SimModel>();
+    sm->model = &m;
+    sm->dev = buildDevices(spec, m);
+    sm->run = runSettings(spec);
+    const Devices& dev = sm->dev;
     if (!spec.tfs.empty() || !spec.ss.empty() || !spec.sums.empty() || !spec.limits.empty() || !spec.users.empty() ||
         !spec.connects.empty())
-        ctrl_ = Controller::build(spec, sensorIds(spec), actuatorIds(spec), plantFeedthrough(m, dev_), ignored);
-    layout_.nq = m.nq;
-    layout_.ns = m.ns;
-    layout_.iWork = m.nq + m.ns;
-    layout_.iDev = layout_.iWork + 1;
-    layout_.nDev = dev_.nStates;
-    layout_.iCtrl = layout_.iDev + layout_.nDev;
-    layout_.nCtrl = ctrl_ ? ctrl_->nContinuousStates() : 0;
-    layout_.n = layout_.iCtrl + layout_.nCtrl;
-    if (ctrl_) {
-        cstate_ = ctrl_->initialState();
-        cwork_ = ctrl_->workspace();
-    }
-    sensors_.assign(dev_.sensors.size(), 0.0);
-    raw_.assign(dev_.sensors.size(), 0.0);
-    funcs_.assign(m.funcs.size(), 0.0);
-    commands_.assign(dev_.actuators.size(), 0.0);
-    applied_.assign(dev_.actuators.size(), 0.0);
-    ctrlXdot_ = Eigen::VectorXd::Zero(layout_.nCtrl);
-    for (const SensorDef& sd : dev_.sensors) hasAccel_ = hasAccel_ || sd.type == SensorType::Accel;
+        sm->ctrl = Controller::build(spec, sensorIds(spec), actuatorIds(spec), plantFeedthrough(m, dev), diags, loading);
+    StateLayout& L = sm->layout;
+    L.nq = m.nq;
+    L.ns = m.ns;
+    L.iWork = m.nq + m.ns;
+    L.iDev = L.iWork + 1;
+    L.nDev = dev.nStates;
+    L.iCtrl = L.iDev + L.nDev;
+    L.nCtrl = sm->ctrl ? sm->ctrl->nContinuousStates() : 0;
+    L.n = L.iCtrl + L.nCtrl;
+    for (const SensorDef& sd : dev.sensors) sm->hasAccel = sm->hasAccel || sd.type == SensorType::Accel;
     // A lag-free actuator commanded instantly from an ACCEL sensor (that it does
     // not feed through: the controller rejects such loops) needs the sensor's
     // reading of this evaluation: one more solve per such sensor (see evaluate).
-    for (size_t j = 0; ctrl_ && j < dev_.sensors.size(); ++j) {
-        if (dev_.sensors[j].type != SensorType::Accel || dev_.sensors[j].lagState >= 0) continue;
+    for (size_t j = 0; sm->ctrl && j < dev.sensors.size(); ++j) {
+        if (dev.sensors[j].type != SensorType::Accel || dev.sensors[j].lagState >= 0) continue;
         bool drives = false;
-        for (size_t i = 0; i < dev_.actuators.size(); ++i)
-            drives = drives || (dev_.actuators[i].state < 0 && ctrl_->dependsDirectly(static_cast<int>(i), static_cast<int>(j)));
-        accelPasses_ += drives ? 1 : 0;
+        for (size_t i = 0; i < dev.actuators.size(); ++i)
+            drives = drives || (dev.actuators[i].state < 0 && sm->ctrl->dependsDirectly(static_cast<int>(i), static_cast<int>(j)));
+        sm->accelPasses += drives ? 1 : 0;
     }
-    lastApplied_.assign(dev_.actuators.size(), 0.0);
+    return sm;
+}
+
+void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags, UserLoading loading) {
+    (void)buildSimModel(spec, m, diags, loading);
+}
+
+namespace {
+
+std::shared_ptr<const SimModel> buildIgnoringDiagnostics(const ModelSpec& spec, const Model& m) {
+    Diagnostics ignored;
+    return buildSimModel(spec, m, ignored);
+}
+
+}  // namespace
+
+Plant::Plant(const ModelSpec& spec, const Model& m) : Plant(buildIgnoringDiagnostics(spec, m)) {}
+
+Plant::Plant(std::shared_ptr<const SimModel> sm) : sm_(std::move(sm)), ws_(*sm_->model) {
+    const Devices& dev = sm_->dev;
+    if (sm_->ctrl) {
+        cstate_ = sm_->ctrl->initialState();
+        cwork_ = sm_->ctrl->workspace();
+    }
+    sensors_.assign(dev.sensors.size(), 0.0);
+    raw_.assign(dev.sensors.size(), 0.0);
+    funcs_.assign(sm_->model->funcs.size(), 0.0);
+    commands_.assign(dev.actuators.size(), 0.0);
+    applied_.assign(dev.actuators.size(), 0.0);
+    ctrlXdot_ = Eigen::VectorXd::Zero(sm_->layout.nCtrl);
+    lastApplied_.assign(dev.actuators.size(), 0.0);
     // noise draw 0 holds on [T0, T0 + DT); the jet logic first runs at T0
-    t0_ = spec.time ? spec.time->t0 : 0.0;
-    noise_.assign(dev_.sensors.size(), 0.0);
-    noiseK_.assign(dev_.sensors.size(), 0);
-    for (size_t i = 0; i < dev_.sensors.size(); ++i)
-        if (dev_.sensors[i].noiseDt > 0) noise_[i] = dev_.sensors[i].noiseSigma * noiseSample(dev_.sensors[i].noiseSeed, dev_.sensors[i].id, 0);
-    jetState_.assign(dev_.actuators.size(), 0);
-    jetFiredAt_.assign(dev_.actuators.size(), 0);
-    jetK_.assign(dev_.actuators.size(), 0);
+    noise_.assign(dev.sensors.size(), 0.0);
+    noiseK_.assign(dev.sensors.size(), 0);
+    for (size_t i = 0; i < dev.sensors.size(); ++i)
+        if (dev.sensors[i].noiseDt > 0) noise_[i] = dev.sensors[i].noiseSigma * noiseSample(dev.sensors[i].noiseSeed, dev.sensors[i].id, 0);
+    jetState_.assign(dev.actuators.size(), 0);
+    jetFiredAt_.assign(dev.actuators.size(), 0);
+    jetK_.assign(dev.actuators.size(), 0);
 }
 
 void Plant::initial(double t0, double* y) const {
-    initialState(model_, t0, y, y + layout_.nq);
-    for (int i = layout_.iWork; i < layout_.n; ++i) y[i] = 0;
+    initialState((*sm_->model), t0, y, y + sm_->layout.nq);
+    for (int i = sm_->layout.iWork; i < sm_->layout.n; ++i) y[i] = 0;
 }
 
 void Plant::settle(double t0, double* y) {
     bool any = false;
-    for (const SensorDef& s : dev_.sensors) any = any || s.lagSettled;
+    for (const SensorDef& s : sm_->dev.sensors) any = any || s.lagSettled;
     if (!any) return;
     ws_.side = FuncGen::Side::Right;
-    kinematics(model_, t0, y, y + layout_.nq, ws_);
+    kinematics((*sm_->model), t0, y, y + sm_->layout.nq, ws_);
     // SETTLED is not for ACCEL sensors (validate): kinematics is all they need
-    measureSensors(model_, dev_, ws_, y + layout_.iDev, false, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
-    for (size_t i = 0; i < dev_.sensors.size(); ++i)
-        if (dev_.sensors[i].lagSettled) y[layout_.iDev + dev_.sensors[i].lagState] = raw_[i];
+    measureSensors((*sm_->model), sm_->dev, ws_, y + sm_->layout.iDev, false, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
+    for (size_t i = 0; i < sm_->dev.sensors.size(); ++i)
+        if (sm_->dev.sensors[i].lagSettled) y[sm_->layout.iDev + sm_->dev.sensors[i].lagState] = raw_[i];
 }
 
 void Plant::setUnsaturated(bool on) {
@@ -164,19 +184,19 @@ void Plant::setUnsaturated(bool on) {
 
 const std::vector<std::string>& Plant::controllerStateNames() const {
     static const std::vector<std::string> none;
-    return ctrl_ ? ctrl_->continuousStateNames() : none;
+    return sm_->ctrl ? sm_->ctrl->continuousStateNames() : none;
 }
 
 double Plant::demand(size_t i) const {
-    const ActuatorDef& a = dev_.actuators[i];
+    const ActuatorDef& a = sm_->dev.actuators[i];
     return unsaturated_ ? a.gain * commands_[i] : actuatorDemand(a, commands_[i]);
 }
 
 // The applied output: a HYDR lag's state, an on/off jet's held ±LIMIT or 0
 // (ideal in the linear model), else the clamped demand.
 double Plant::applied(size_t i, const double* y) const {
-    const ActuatorDef& a = dev_.actuators[i];
-    if (a.state >= 0) return y[layout_.iDev + a.state];
+    const ActuatorDef& a = sm_->dev.actuators[i];
+    if (a.state >= 0) return y[sm_->layout.iDev + a.state];
     if (a.logicPeriod > 0 && !unsaturated_) return jetState_[i] * a.limit;
     return demand(i);
 }
@@ -187,13 +207,13 @@ void Plant::commands(double t, const double* y, std::vector<double>& cmd, bool d
         for (size_t i = 0; i < cmd.size(); ++i) cmd[i] = commandInput[i];
         return;
     }
-    if (!ctrl_) {
+    if (!sm_->ctrl) {
         for (size_t i = 0; i < cmd.size(); ++i) cmd[i] = inputMode == InputMode::Closed ? commandInput[i] : 0.0;
         return;
     }
-    for (int i = 0; i < layout_.nCtrl; ++i) cstate_.x(i) = y[layout_.iCtrl + i];
+    for (int i = 0; i < sm_->layout.nCtrl; ++i) cstate_.x(i) = y[sm_->layout.iCtrl + i];
     std::span<double> xdot = derivative ? std::span<double>(ctrlXdot_.data(), ctrlXdot_.size()) : std::span<double>();
-    if (!ctrl_->evaluate(t, sensors_, funcs_, cstate_, cwork_, cmd, xdot)) failure = cwork_.error;
+    if (!sm_->ctrl->evaluate(t, sensors_, funcs_, cstate_, cwork_, cmd, xdot)) failure = cwork_.error;
     if (inputMode == InputMode::Closed)
         for (size_t i = 0; i < cmd.size(); ++i) cmd[i] += commandInput[i];
 }
@@ -201,12 +221,12 @@ void Plant::commands(double t, const double* y, std::vector<double>& cmd, bool d
 // The forces of lag-free actuators commanded from ACCEL sensors depend on this
 // evaluation's accelerations. As no such actuator feeds through to a sensor it
 // depends on (no algebraic loop), the dependencies form chains ACCEL → actuator
-// → ACCEL … of at most accelPasses_ links: each further solve makes one more
+// → ACCEL … of at most sm_->accelPasses links: each further solve makes one more
 // link exact, and a solve whose forces equal the previous one's is the answer.
 bool Plant::evaluate(double t, const double* y) {
     const double* q = y;
-    const double* u = y + layout_.nq;
-    const Model& m = model_;
+    const double* u = y + sm_->layout.nq;
+    const Model& m = (*sm_->model);
     failure.clear();   // each evaluation stands alone: an earlier (perturbed) one's failure is not this one's
     ws_.side = side;
     for (size_t i = 0; i < m.funcs.size(); ++i) funcs_[i] = m.funcs[i].eval(t, side).v;
@@ -219,73 +239,73 @@ bool Plant::evaluate(double t, const double* y) {
         ws_.appliedPower = 0;
         if (pass == 0) {
             // ACCEL sensors keep their last value here; later passes correct what depends on them
-            measureSensors(m, dev_, ws_, y + layout_.iDev, false, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
+            measureSensors(m, sm_->dev, ws_, y + sm_->layout.iDev, false, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
             commands(t, y, commands_, false);
         }
-        for (size_t i = 0; i < dev_.actuators.size(); ++i) applied_[i] = applied(i, y);
-        applyActuators(m, dev_, applied_.data(), ws_);
+        for (size_t i = 0; i < sm_->dev.actuators.size(); ++i) applied_[i] = applied(i, y);
+        applyActuators(m, sm_->dev, applied_.data(), ws_);
         if (const DynStatus st = fwdAcceleration(m, ws_, DynSolver::Cholesky); !st.ok()) {
             failure = dynFailure(m, ws_, st, t);
             return false;
         }
-        if (hasAccel_) measureSensors(m, dev_, ws_, y + layout_.iDev, true, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
-        if (ctrl_ && inputMode != InputMode::Open) commands(t, y, commands_, true);
-        if (pass == accelPasses_) break;
+        if (sm_->hasAccel) measureSensors(m, sm_->dev, ws_, y + sm_->layout.iDev, true, noise_.data(), unsaturated_, raw_.data(), sensors_.data());
+        if (sm_->ctrl && inputMode != InputMode::Open) commands(t, y, commands_, true);
+        if (pass == sm_->accelPasses) break;
         // the forces the new readings ask for; the same as this solve's: it stands
-        for (size_t i = 0; i < dev_.actuators.size(); ++i) lastApplied_[i] = applied(i, y);
+        for (size_t i = 0; i < sm_->dev.actuators.size(); ++i) lastApplied_[i] = applied(i, y);
         if (lastApplied_ == applied_) break;
     }
     return failure.empty();
 }
 
 bool Plant::rhs(double t, const double* y, double* dydt) {
-    for (int i = 0; i < layout_.n; ++i)
+    for (int i = 0; i < sm_->layout.n; ++i)
         if (!std::isfinite(y[i])) {
             failure = "the state is not finite (the solution diverged)";
             return false;
         }
     if (!evaluate(t, y)) return false;
-    coordinateRates(model_, t, y, y + layout_.nq, dydt, side);
-    for (int i = 0; i < layout_.ns; ++i) dydt[layout_.nq + i] = ws_.udot(i);
-    dydt[layout_.iWork] = ws_.dampingPower + ws_.prescribedPower + ws_.appliedPower + ws_.geomPower;
-    for (size_t i = 0; i < dev_.actuators.size(); ++i) {
-        const ActuatorDef& a = dev_.actuators[i];
+    coordinateRates((*sm_->model), t, y, y + sm_->layout.nq, dydt, side);
+    for (int i = 0; i < sm_->layout.ns; ++i) dydt[sm_->layout.nq + i] = ws_.udot(i);
+    dydt[sm_->layout.iWork] = ws_.dampingPower + ws_.prescribedPower + ws_.appliedPower + ws_.geomPower;
+    for (size_t i = 0; i < sm_->dev.actuators.size(); ++i) {
+        const ActuatorDef& a = sm_->dev.actuators[i];
         if (a.state >= 0)   // τ ẋ = clamp(GAIN·command, ±LIMIT) − x
-            dydt[layout_.iDev + a.state] = (demand(i) - y[layout_.iDev + a.state]) / a.tau;
+            dydt[sm_->layout.iDev + a.state] = (demand(i) - y[sm_->layout.iDev + a.state]) / a.tau;
     }
-    for (size_t i = 0; i < dev_.sensors.size(); ++i) {
-        const SensorDef& s = dev_.sensors[i];
-        if (s.state >= 0) dydt[layout_.iDev + s.state] = gyroRate(model_, s, ws_);
+    for (size_t i = 0; i < sm_->dev.sensors.size(); ++i) {
+        const SensorDef& s = sm_->dev.sensors[i];
+        if (s.state >= 0) dydt[sm_->layout.iDev + s.state] = gyroRate((*sm_->model), s, ws_);
         if (s.lagState >= 0)   // SLAG: τ ẋ = m − x
-            dydt[layout_.iDev + s.lagState] = (raw_[i] - y[layout_.iDev + s.lagState]) / s.lagTau;
+            dydt[sm_->layout.iDev + s.lagState] = (raw_[i] - y[sm_->layout.iDev + s.lagState]) / s.lagTau;
     }
-    for (int i = 0; i < layout_.nCtrl; ++i) dydt[layout_.iCtrl + i] = ctrlXdot_(i);
+    for (int i = 0; i < sm_->layout.nCtrl; ++i) dydt[sm_->layout.iCtrl + i] = ctrlXdot_(i);
     return true;
 }
 
 bool Plant::sample(double t, const double* y) {
     // due when t is within 1e-9 of a period of, or past, the instant
-    auto due = [&](long long k, double period) { return t >= t0_ + static_cast<double>(k) * period - 1e-9 * period; };
+    auto due = [&](long long k, double period) { return t >= sm_->run.t0 + static_cast<double>(k) * period - 1e-9 * period; };
     bool drawn = false;
-    for (size_t i = 0; i < dev_.sensors.size(); ++i) {
-        const SensorDef& s = dev_.sensors[i];
+    for (size_t i = 0; i < sm_->dev.sensors.size(); ++i) {
+        const SensorDef& s = sm_->dev.sensors[i];
         if (!(s.noiseDt > 0) || !due(noiseK_[i] + 1, s.noiseDt)) continue;
         while (due(noiseK_[i] + 1, s.noiseDt)) ++noiseK_[i];
         noise_[i] = s.noiseSigma * noiseSample(s.noiseSeed, s.id, noiseK_[i]);
         drawn = true;
     }
     if (drawn && !evaluate(t, y)) return false;   // the sensors at t with the new draws
-    if (ctrl_ && !ctrl_->sample(t, sensors_, funcs_, cstate_, cwork_)) {
+    if (sm_->ctrl && !sm_->ctrl->sample(t, sensors_, funcs_, cstate_, cwork_)) {
         failure = cwork_.error;
         return false;
     }
     bool jets = false;
-    for (size_t i = 0; i < dev_.actuators.size(); ++i)
-        jets = jets || (dev_.actuators[i].logicPeriod > 0 && due(jetK_[i], dev_.actuators[i].logicPeriod));
+    for (size_t i = 0; i < sm_->dev.actuators.size(); ++i)
+        jets = jets || (sm_->dev.actuators[i].logicPeriod > 0 && due(jetK_[i], sm_->dev.actuators[i].logicPeriod));
     if (!jets) return true;
     if (!evaluate(t, y)) return false;   // the commands after the controller's update at t
-    for (size_t i = 0; i < dev_.actuators.size(); ++i) {
-        const ActuatorDef& a = dev_.actuators[i];
+    for (size_t i = 0; i < sm_->dev.actuators.size(); ++i) {
+        const ActuatorDef& a = sm_->dev.actuators[i];
         if (!(a.logicPeriod > 0) || !due(jetK_[i], a.logicPeriod)) continue;
         while (due(jetK_[i] + 1, a.logicPeriod)) ++jetK_[i];
         jetLogicStep(a, a.gain * commands_[i], jetK_[i], jetState_[i], jetFiredAt_[i]);
@@ -295,19 +315,19 @@ bool Plant::sample(double t, const double* y) {
 }
 
 double Plant::nextSampleTime() const {
-    double t = ctrl_ ? ctrl_->nextSampleTime(cstate_) : std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < dev_.sensors.size(); ++i)
-        if (dev_.sensors[i].noiseDt > 0) t = std::min(t, t0_ + static_cast<double>(noiseK_[i] + 1) * dev_.sensors[i].noiseDt);
-    for (size_t i = 0; i < dev_.actuators.size(); ++i)
-        if (dev_.actuators[i].logicPeriod > 0)
-            t = std::min(t, t0_ + static_cast<double>(jetK_[i]) * dev_.actuators[i].logicPeriod);
+    double t = sm_->ctrl ? sm_->ctrl->nextSampleTime(cstate_) : std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < sm_->dev.sensors.size(); ++i)
+        if (sm_->dev.sensors[i].noiseDt > 0) t = std::min(t, sm_->run.t0 + static_cast<double>(noiseK_[i] + 1) * sm_->dev.sensors[i].noiseDt);
+    for (size_t i = 0; i < sm_->dev.actuators.size(); ++i)
+        if (sm_->dev.actuators[i].logicPeriod > 0)
+            t = std::min(t, sm_->run.t0 + static_cast<double>(jetK_[i]) * sm_->dev.actuators[i].logicPeriod);
     return t;
 }
 
 double Plant::controllerSignal(const std::string& name) const {
-    if (!ctrl_) return std::nan("");
-    const int i = ctrl_->signalIndex(name);
-    return i < 0 ? std::nan("") : ctrl_->signal(i, cwork_);
+    if (!sm_->ctrl) return std::nan("");
+    const int i = sm_->ctrl->signalIndex(name);
+    return i < 0 ? std::nan("") : sm_->ctrl->signal(i, cwork_);
 }
 
 // ---------------------------------------------------------------- outputs
@@ -557,8 +577,8 @@ long printCount(const RunSettings& rs, double tfTol) {
 History simulate(const ModelSpec& spec, const Model& m, const std::function<void(double)>& progress,
                  const StateHook& hook, const Recorder& recorder) {
     gsl_set_error_handler_off();
-    const RunSettings rs = runSettings(spec);
-    Plant plant(spec, m);
+    Plant plant(buildIgnoringDiagnostics(spec, m));
+    const RunSettings& rs = plant.simModel().run;
     OutputSet outputs(spec, m);
     History hist;
     hist.names = outputs.names();

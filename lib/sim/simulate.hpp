@@ -25,12 +25,6 @@ struct StateLayout {
     int n = 0;
 };
 
-// Builds the controller of a validated deck once to report its errors
-// (algebraic loops, USER libraries) with their locations. With
-// UserLoading::InspectOnly no USER library code runs (treetops --check).
-void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags,
-                     UserLoading loading = UserLoading::Run);
-
 struct RunSettings {
     IntegMethod method = IntegMethod::RK8PD;
     double step = 0, reltol = 1e-8, abstol = 1e-10;
@@ -38,12 +32,39 @@ struct RunSettings {
 };
 RunSettings runSettings(const ModelSpec& spec);
 
+// The constant part of a simulation, built once from a validated deck: the dyn
+// Model, devices, controller, state layout and run settings. Shared (never
+// changed) by every Plant made from it, the live run's and the linearizer's copy.
+struct SimModel {
+    const Model* model = nullptr;
+    Devices dev;
+    std::optional<Controller> ctrl;
+    StateLayout layout;
+    RunSettings run;
+    bool hasAccel = false;   // an ACCEL sensor: sensors are measured again after the solve
+    int accelPasses = 0;     // extra solves for actuators driven from ACCEL sensors
+};
+
+// Builds the SimModel of a validated deck; controller errors (algebraic loops,
+// USER libraries) go to diags with their locations. With UserLoading::InspectOnly
+// no USER library code runs (treetops --check).
+std::shared_ptr<const SimModel> buildSimModel(const ModelSpec& spec, const Model& m, Diagnostics& diags,
+                                              UserLoading loading = UserLoading::Run);
+
+// buildSimModel for its diagnostics only.
+void checkController(const ModelSpec& spec, const Model& m, Diagnostics& diags,
+                     UserLoading loading = UserLoading::Run);
+
 // Everything the right-hand side needs; one per simulation (not thread-shared).
+// A copy is an independent simulation state (discrete states, workspaces) on
+// the same SimModel: the linearizer perturbs a copy, never the live plant.
 class Plant {
 public:
     Plant(const ModelSpec& spec, const Model& m);
-    const Model& model() const { return model_; }
-    const StateLayout& layout() const { return layout_; }
+    explicit Plant(std::shared_ptr<const SimModel> sm);
+    const SimModel& simModel() const { return *sm_; }
+    const Model& model() const { return *sm_->model; }
+    const StateLayout& layout() const { return sm_->layout; }
     Workspace& ws() { return ws_; }
     const Workspace& ws() const { return ws_; }
     // dy/dt; false (with `failure` set) for a mass matrix that is not positive
@@ -60,11 +81,11 @@ public:
     bool sample(double t, const double* y);
     // Earliest pending sample time: controller groups, noise draws, jet logic.
     double nextSampleTime() const;
-    const Devices& devices() const { return dev_; }
+    const Devices& devices() const { return sm_->dev; }
     const std::vector<double>& sensorOutputs() const { return sensors_; }
     const std::vector<double>& actuatorOutputs() const { return applied_; }
     // The controller's quadruples with state, input and output names ("" without one).
-    std::string controllerListing() const { return ctrl_ ? ctrl_->listing() : std::string(); }
+    std::string controllerListing() const { return sm_->ctrl ? sm_->ctrl->listing() : std::string(); }
     // Controller signal C<id>.<k> / U<id>.<k> by name (NaN when absent).
     double controllerSignal(const std::string& name) const;
     std::string failure;
@@ -77,27 +98,21 @@ public:
     enum class InputMode { Normal, Open, Closed } inputMode = InputMode::Normal;
     std::vector<double> commandInput;
     void setUnsaturated(bool on);
-    bool hasController() const { return ctrl_.has_value(); }
+    bool hasController() const { return sm_->ctrl.has_value(); }
     const std::vector<std::string>& controllerStateNames() const;
 private:
     void commands(double t, const double* y, std::vector<double>& cmd, bool derivative);
-    const Model& model_;
-    StateLayout layout_;
+    std::shared_ptr<const SimModel> sm_;
     Workspace ws_;
-    Devices dev_;
-    std::optional<Controller> ctrl_;
     ControllerState cstate_;
-    mutable ControllerWork cwork_;
+    ControllerWork cwork_;
     std::vector<double> sensors_, raw_, funcs_, commands_, applied_;
     // realism extensions: held noise per sensor and its draw index; jet logic
     // state (−1, 0, +1), the sample at which it fired, its next sample index
-    double t0_ = 0;
     std::vector<double> noise_;
     std::vector<long long> noiseK_, jetFiredAt_, jetK_;
     std::vector<int> jetState_;
     Eigen::VectorXd ctrlXdot_;
-    bool hasAccel_ = false;
-    int accelPasses_ = 0;                  // extra solves for actuators driven from ACCEL sensors
     std::vector<double> lastApplied_;
     bool unsaturated_ = false;
     double demand(size_t i) const;

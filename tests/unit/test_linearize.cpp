@@ -434,3 +434,44 @@ TEST_CASE("the .lin eigenvalue table marks rigid-body modes instead of printing 
     CHECK(rigid == 2);
     CHECK(oscillating == 2);
 }
+
+namespace {
+
+// A slider with noise, quantization, lags, ACCEL feedback and on/off jets
+// (tests/decks/good/realism.dat in free field): discrete state everywhere.
+const char* kRealismDeck =
+    "BODY,1,RIGID,2.0,0.0,0.0,0.0\n+,0.1,0.1,0.1\nNODE,1,1,0.0,0.0,0.0\nHINGE,1,0,0\nHTRAN,1,1.0,0.0,0.0\n"
+    "HSPRING,1,1,8.0,0.4\nHINIT,1,1,0.2\nSENSOR,1,POT,1,1\nSENSOR,2,TACH,1,1\nSENSOR,3,ACCEL,1,1\n+,1.0,0.0,0.0\n"
+    "SNOISE,1,1.0e-3,42,0.01\nSNOISE,2,5e-4,,0.005\nSQUANT,1,1.0E-3\nSLAG,2,0.02\nSLAG,3,0.01,zero\n"
+    "SLAG,1,0.05,settled\nACTUATOR,1,JET,1,1\n+,1.0,0.0,0.0,1.0,3.0\nJETLOGIC,1,0.05,.01,,0.01\n"
+    "ACTUATOR,2,JET,1,1\n+,-1.0,0,0,1.0,3.0\nJETLOGIC,2,0.05,0.01,0.03,0.01\nCONNECT,S1,A1,-1.0\n"
+    "CONNECT,S2,A1,-0.5\nCONNECT,S3,A2,0.1\nINTEG,RK8PD\nTIME,0.0,1.0,0.01\nOUTPUT,S1,S2,S3,A1,H1.Q1\n"
+    "LINEAR,0.37,,closed\n";
+
+}  // namespace
+
+TEST_CASE("a linearization, failed or not, leaves the rest of the run bit-identical to a run without one") {
+    for (const double delta : {1e-6, 1e308}) {
+        CAPTURE(delta);
+        Loaded L = loadOk(kRealismDeck);
+        REQUIRE(L.spec.linear);
+        L.spec.linear->delta = delta;   // 1e308: the perturbed spring force overflows
+        StateHook plain;
+        plain.at = 0.37;
+        plain.call = [](Plant&, double, const std::vector<double>&) {};
+        const History without = simulate(L.spec, L.model, {}, plain);
+        LinearModel lm;
+        StateHook linear = plain;
+        linear.call = [&](Plant& p, double t, const std::vector<double>& y) { lm = linearize(L.spec, p, t, y); };
+        const History with = simulate(L.spec, L.model, {}, linear);
+        CHECK(lm.failure.empty() == (delta < 1));
+        REQUIRE(without.complete);
+        REQUIRE(with.complete);
+        REQUIRE(with.times == without.times);
+        REQUIRE(with.rows.size() == without.rows.size());
+        for (size_t k = 0; k < with.rows.size(); ++k) {
+            CAPTURE(with.times[k]);
+            CHECK(with.rows[k] == without.rows[k]);   // bit for bit
+        }
+    }
+}
