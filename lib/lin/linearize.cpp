@@ -117,15 +117,15 @@ void jacobians(Evaluator& ev, const std::vector<double>& y0, const std::vector<d
 
 }  // namespace
 
-LinearModel linearize(const ModelSpec& spec, const Plant& live, double t, const std::vector<double>& y0) {
+LinearModel linearize(const Plant& live, double t, const std::vector<double>& y0) {
     // Its own copy: the perturbed evaluations, the input switches and a failure
     // stay in it, and the live run goes on from exactly where it was.
     Plant plant = live;
     LinearModel lm;
     const Model& m = plant.model();
-    if (spec.linear) {
-        lm.delta = spec.linear->delta;
-        lm.mode = spec.linear->mode;
+    if (const std::optional<LinearSpec>& linear = plant.simModel().linear) {
+        lm.delta = linear->delta;
+        lm.mode = linear->mode;
     }
     lm.tlin = t;
     const std::vector<LinState> ls = linearStates(m, plant, lm.mode);

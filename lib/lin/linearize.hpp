@@ -26,9 +26,9 @@ struct LinearModel {
     std::string failure;          // non-empty when it could not be computed
 };
 
-// Linearizes `plant` at (t, y) on a copy of it (inputs set for the LINEAR mode
-// there): `plant` itself is left exactly as it was.
-LinearModel linearize(const ModelSpec& spec, const Plant& plant, double t, const std::vector<double>& y);
+// Linearizes `plant` at (t, y) with its SimModel's LINEAR settings, on a copy
+// of it (inputs set for the LINEAR mode there): `plant` is left as it was.
+LinearModel linearize(const Plant& plant, double t, const std::vector<double>& y);
 
 // Frequency response G(j2πf) = C (j2πf I − A)⁻¹ B + D of one input/output pair.
 struct FreqResponse {

@@ -95,6 +95,7 @@ std::shared_ptr<const SimModel> buildSimModel(const ModelSpec& spec, const Model
     sm->model = &m;
     sm->dev = buildDevices(spec, m);
     sm->run = runSettings(spec);
+    sm->linear = spec.linear;
     const Devices& dev = sm->dev;
     if (!spec.tfs.empty() || !spec.ss.empty() || !spec.sums.empty() || !spec.limits.empty() || !spec.users.empty() ||
         !spec.connects.empty())

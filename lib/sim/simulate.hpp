@@ -41,6 +41,7 @@ struct SimModel {
     std::optional<Controller> ctrl;
     StateLayout layout;
     RunSettings run;
+    std::optional<LinearSpec> linear;   // the LINEAR card: TLIN, DELTA, OPEN/CLOSED
     bool hasAccel = false;   // an ACCEL sensor: sensors are measured again after the solve
     int accelPasses = 0;     // extra solves for actuators driven from ACCEL sensors
 };

@@ -319,7 +319,7 @@ static int programMain(int argc, char** argv) {
     if (spec.linear) {
         hook.at = spec.linear->tlin;
         hook.call = [&](tt::Plant& plant, double t, const std::vector<double>& y) {
-            lin = tt::linearize(spec, plant, t, y);
+            lin = tt::linearize(plant, t, y);
             linDone = true;
         };
     }

@@ -156,7 +156,7 @@ void runModel(tt::ModelSpec spec) {
     if (spec.linear) {
         hook.at = spec.linear->tlin;
         hook.call = [&](tt::Plant& plant, double at, const std::vector<double>& y) {
-            tt::LinearModel lm = tt::linearize(spec, plant, at, y);
+            tt::LinearModel lm = tt::linearize(plant, at, y);
             (void)tt::linText(lm, spec.title, tt::frequencyResponses(spec, lm));
         };
     }

@@ -114,7 +114,7 @@ LinearModel linearizeDeck(const std::string& deck) {
     LinearModel lm;
     StateHook hook;
     hook.at = L.spec.linear ? L.spec.linear->tlin : 0.0;
-    hook.call = [&](Plant& p, double t, const std::vector<double>& y) { lm = linearize(L.spec, p, t, y); };
+    hook.call = [&](Plant& p, double t, const std::vector<double>& y) { lm = linearize(p, t, y); };
     simulate(L.spec, L.model, {}, hook);
     INFO(lm.failure);
     REQUIRE(lm.failure.empty());

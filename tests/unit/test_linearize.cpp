@@ -20,7 +20,7 @@ LinearModel linearizeDeck(const std::string& deck) {
     StateHook hook;
     hook.at = L.spec.linear ? L.spec.linear->tlin : 0.0;
     hook.call = [&](Plant& p, double t, const std::vector<double>& y) {
-        lm = linearize(L.spec, p, t, y);
+        lm = linearize(p, t, y);
         done = true;
     };
     const History h = simulate(L.spec, L.model, {}, hook);
@@ -462,7 +462,7 @@ TEST_CASE("a linearization, failed or not, leaves the rest of the run bit-identi
         const History without = simulate(L.spec, L.model, {}, plain);
         LinearModel lm;
         StateHook linear = plain;
-        linear.call = [&](Plant& p, double t, const std::vector<double>& y) { lm = linearize(L.spec, p, t, y); };
+        linear.call = [&](Plant& p, double t, const std::vector<double>& y) { lm = linearize(p, t, y); };
         const History with = simulate(L.spec, L.model, {}, linear);
         CHECK(lm.failure.empty() == (delta < 1));
         REQUIRE(without.complete);

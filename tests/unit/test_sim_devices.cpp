@@ -152,7 +152,7 @@ LinearModel linearizeAt0(const Loaded& L) {
     StateHook hook;
     hook.at = 0;
     hook.call = [&](Plant& p, double t, const std::vector<double>& y) {
-        lm = linearize(L.spec, p, t, y);
+        lm = linearize(p, t, y);
         done = true;
     };
     simulate(L.spec, L.model, {}, hook);
