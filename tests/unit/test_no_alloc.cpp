@@ -243,6 +243,22 @@ TEST_CASE("Plant::rhs allocates nothing: sensors, actuators and controller block
     checkNone(loadOk(controlledDeck()));
 }
 
+TEST_CASE("forwardDynamics (the staged pipeline) allocates nothing: tree with FLEX body, wheel, prescribed motion") {
+    const Loaded l = loadOk(treeDeck());
+    Workspace ws(l.model);
+    std::vector<double> q(static_cast<size_t>(l.model.nq)), u(static_cast<size_t>(l.model.ns));
+    initialState(l.model, 0.0, q.data(), u.data());
+    bool ok = forwardDynamics(l.model, 0.0, q.data(), u.data(), ws).ok();
+    newCalls = deleteCalls = mallocCalls = 0;
+    counting = true;
+    for (int i = 0; i < 50; ++i) ok = forwardDynamics(l.model, 1e-3 * i, q.data(), u.data(), ws, DynSolver::Cholesky).ok() && ok;
+    counting = false;
+    CHECK(ok);
+    CHECK(newCalls == 0);
+    CHECK(deleteCalls == 0);
+    CHECK(mallocCalls == 0);
+}
+
 TEST_CASE("the allocation counter sees operator new and Eigen heap temporaries") {
     newCalls = mallocCalls = 0;
     counting = true;
