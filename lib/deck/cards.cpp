@@ -1,4 +1,5 @@
 #include "deck/cards.hpp"
+#include "deck/document.hpp"
 #include <array>
 
 namespace tt {
@@ -86,6 +87,19 @@ FieldKind fieldKind(const CardDef& def, int i) {
     if (i < 0) return FieldKind::Unused;
     if (i < static_cast<int>(def.fields.size())) return def.fields[i].kind;
     return def.tail;
+}
+
+FieldPos fieldPos(int i) {
+    const int slot = i % kFieldsPerLine;
+    return {i, i / kFieldsPerLine, kNameWidth + 1 + slot * kFieldWidth, kNameWidth + (slot + 1) * kFieldWidth};
+}
+
+std::optional<FieldPos> fieldOf(std::string_view card, std::string_view field) {
+    const CardDef* def = findCardDef(card);
+    if (!def) return std::nullopt;
+    for (size_t i = 0; i < def->fields.size(); ++i)
+        if (field == def->fields[i].name) return fieldPos(static_cast<int>(i));
+    return std::nullopt;
 }
 
 std::string fieldName(const CardDef& def, int i) {

@@ -2,6 +2,7 @@
 // field of every card, shared by the spec builder (typing, labels, "too many
 // fields") and the writer (integers as integers, reals as reals).
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,5 +39,22 @@ FieldKind fieldKind(const CardDef& def, int i);
 
 // Name of field i for messages: the schema's name, else its number "<i+1>".
 std::string fieldName(const CardDef& def, int i);
+
+// Where a field stands on a card in fixed format (deck.md §1): field `index`
+// (0-based) on line `line` of the card (0 = its first line, 1 = the first
+// continuation), columns `firstColumn`..`lastColumn` (1-based, inclusive).
+struct FieldPos {
+    int index = 0;
+    int line = 0;
+    int firstColumn = 0;
+    int lastColumn = 0;
+};
+
+// Position of field i of any field card.
+FieldPos fieldPos(int i);
+
+// The named field of a card (upper-case card and field names: "HSPRING", "K"),
+// for tools that rewrite one field; nullopt when the card or field is unknown.
+std::optional<FieldPos> fieldOf(std::string_view card, std::string_view field);
 
 }  // namespace tt

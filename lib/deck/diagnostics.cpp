@@ -23,26 +23,26 @@ std::string Diagnostic::format() const {
     return s;
 }
 
-void Diagnostics::error(const SourceLoc& loc, std::string message) {
+void Diagnostics::error(const SourceLoc& loc, std::string message, Subject subject) {
     ++errorCount_;
     if (errorCount_ <= maxErrors_)
-        list_.push_back({Severity::Error, loc, std::move(message)});
+        list_.push_back({Severity::Error, loc, std::move(message), std::move(subject)});
 }
 
-void Diagnostics::warning(const SourceLoc& loc, std::string message) {
+void Diagnostics::warning(const SourceLoc& loc, std::string message, Subject subject) {
     ++warningCount_;
-    list_.push_back({Severity::Warning, loc, std::move(message)});
+    list_.push_back({Severity::Warning, loc, std::move(message), std::move(subject)});
 }
 
-void Diagnostics::note(const SourceLoc& loc, std::string message) {
-    list_.push_back({Severity::Note, loc, std::move(message)});
+void Diagnostics::note(const SourceLoc& loc, std::string message, Subject subject) {
+    list_.push_back({Severity::Note, loc, std::move(message), std::move(subject)});
 }
 
 void Diagnostics::merge(const Diagnostics& other) {
     for (const Diagnostic& d : other.list_) {
-        if (d.severity == Severity::Error) error(d.loc, d.message);
-        else if (d.severity == Severity::Warning) warning(d.loc, d.message);
-        else note(d.loc, d.message);
+        if (d.severity == Severity::Error) error(d.loc, d.message, d.subject);
+        else if (d.severity == Severity::Warning) warning(d.loc, d.message, d.subject);
+        else note(d.loc, d.message, d.subject);
     }
     errorCount_ += std::max(0, other.errorCount_ - static_cast<int>(std::count_if(
         other.list_.begin(), other.list_.end(),

@@ -15,10 +15,22 @@ struct SourceLoc {
 
 enum class Severity { Error, Warning, Note };
 
+// What a diagnostic is about, so tools find the card and field of an error
+// without reading its message: card "NODE", key "1 2" (its key fields as
+// written, upper-cased), field 1 (0-based; -1 = the whole card or none).
+// The field's name is fieldName(*findCardDef(card), field) (deck/cards.hpp).
+struct Subject {
+    std::string card;   // "" when the diagnostic is about no one card
+    std::string key;
+    int field = -1;
+    bool operator==(const Subject&) const = default;
+};
+
 struct Diagnostic {
     Severity severity = Severity::Error;
     SourceLoc loc;
     std::string message;
+    Subject subject = {};
     std::string format() const;  // "file:line:column: error: message"
 };
 
@@ -27,9 +39,9 @@ struct Diagnostic {
 class Diagnostics {
 public:
     explicit Diagnostics(int maxErrors = 50) : maxErrors_(maxErrors) {}
-    void error(const SourceLoc& loc, std::string message);
-    void warning(const SourceLoc& loc, std::string message);
-    void note(const SourceLoc& loc, std::string message);
+    void error(const SourceLoc& loc, std::string message, Subject subject = {});
+    void warning(const SourceLoc& loc, std::string message, Subject subject = {});
+    void note(const SourceLoc& loc, std::string message, Subject subject = {});
     bool hasErrors() const { return errorCount_ > 0; }
     int errorCount() const { return errorCount_; }
     int warningCount() const { return warningCount_; }

@@ -38,7 +38,8 @@ CardFields::CardFields(const Card& card, const CardDef* def, Diagnostics& diags)
     // The label names the card by its key fields as written (§1 "Keys").
     int nkey = def ? def->nkey : 0;
     for (int i = 0; i < nkey && i < size(); ++i)
-        if (!blank(i)) label_ += " " + upper(raw(i));
+        if (!blank(i)) key_ += (key_.empty() ? "" : " ") + upper(raw(i));
+    if (!key_.empty()) label_ += " " + key_;
 }
 
 bool CardFields::blank(int i) const { return i < 0 || i >= size() || card_.fields[i].text.empty(); }
@@ -57,6 +58,9 @@ Origin CardFields::origin() const {
     Origin o;
     o.card = card_.loc;
     for (const Field& f : card_.fields) o.fields.push_back(f.loc);
+    o.cardName = card_.name;
+    o.key = key_;
+    o.keyField = def_ && def_->nkey > 0 ? def_->nkey - 1 : 0;
     return o;
 }
 
@@ -68,12 +72,12 @@ int CardFields::lastNonBlank() const {
 
 void CardFields::fieldError(int i, std::string_view field, std::string_view what) {
     ++errors_;
-    diags_.error(loc(i), fmt::format("{} field {}: {}", label_, field, what));
+    diags_.error(loc(i), fmt::format("{} field {}: {}", label_, field, what), {card_.name, key_, i});
 }
 
 void CardFields::cardError(std::string_view what) {
     ++errors_;
-    diags_.error(card_.loc, fmt::format("{}: {}", label_, what));
+    diags_.error(card_.loc, fmt::format("{}: {}", label_, what), {card_.name, key_, -1});
 }
 
 int integerOrBlank(CardFields& c, int i, std::string_view field, int dflt) {

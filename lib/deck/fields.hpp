@@ -30,6 +30,8 @@ public:
     Origin origin() const;
     // Index of the last non-blank field, -1 when all are blank.
     int lastNonBlank() const;
+    // What a diagnostic about field i (-1: the whole card) is about.
+    Subject subject(int i) const { return {card_.name, key_, i}; }
 
     void fieldError(int i, std::string_view field, std::string_view what);
     void cardError(std::string_view what);
@@ -41,6 +43,7 @@ private:
     const CardDef* def_;
     Diagnostics& diags_;
     std::string label_;
+    std::string key_;   // the key fields as written, upper-cased: "2 1"
     int errors_ = 0;
 };
 

@@ -418,7 +418,7 @@ std::vector<double> packedReals(CardFields& c, int count, std::string_view what,
         while (given > count && c.blank(extra)) ++extra;
         SourceLoc at = given > count ? c.loc(extra) : c.card().loc;
         c.diags().error(at, fmt::format("{}: expected {} {} on continuation lines, got {}",
-                                        c.label(), count, what, given));
+                                        c.label(), count, what, given), c.subject(given > count ? extra : -1));
         return values;
     }
     for (int k = 0; k < count; ++k) values.push_back(realOrBlank(c, 6 + k, name(k)));
@@ -729,7 +729,7 @@ void checkExtraFields(CardFields& c) {
                                                             def.name, c.raw(i)));
         } else if (i >= nfields && def.tail == FieldKind::Unused) {
             c.diags().error(c.loc(i), fmt::format("{}: too many fields: {} has {} field{}, got \"{}\" in field {}",
-                                                  c.label(), def.name, nfields, nfields == 1 ? "" : "s", c.raw(i), i + 1));
+                                                  c.label(), def.name, nfields, nfields == 1 ? "" : "s", c.raw(i), i + 1), c.subject(i));
         }
     }
 }
@@ -740,13 +740,13 @@ void buildUserLib(const Deck& deck, const Card& card, ModelSpec& s, Diagnostics&
     std::vector<std::string> words;
     for (std::string w; in >> w;) words.push_back(w);
     if (words.size() != 3) {
-        diags.error(card.textLoc, fmt::format("USERLIB: expected \"ID path symbol\", got \"{}\"", card.text));
+        diags.error(card.textLoc, fmt::format("USERLIB: expected \"ID path symbol\", got \"{}\"", card.text), {"USERLIB", "", -1});
         return;
     }
     UserLibSpec u;
     std::optional<int> id = parseInteger(words[0]);
     if (!id) {
-        diags.error(card.textLoc, fmt::format("USERLIB field ID: expected an integer, got \"{}\"", words[0]));
+        diags.error(card.textLoc, fmt::format("USERLIB field ID: expected an integer, got \"{}\"", words[0]), {"USERLIB", "", 0});
         return;
     }
     u.id = *id;
@@ -756,6 +756,8 @@ void buildUserLib(const Deck& deck, const Card& card, ModelSpec& s, Diagnostics&
     u.symbol = words[2];
     u.src.card = card.loc;
     u.src.fields.push_back(card.textLoc);
+    u.src.cardName = "USERLIB";
+    u.src.key = words[0];
     s.userlibs.push_back(std::move(u));
 }
 
@@ -775,7 +777,7 @@ void buildCard(const Deck& deck, const Card& card, ModelSpec& spec, Diagnostics&
     if (!def || b == builders().end()) {
         std::vector<std::string> known{"TITLE", "INCLUDE", "USERLIB"};
         for (const auto& [name, builder] : builders()) known.push_back(name);
-        diags.error(card.loc, fmt::format("unknown card \"{}\"{}", card.name, didYouMean(card.name, known)));
+        diags.error(card.loc, fmt::format("unknown card \"{}\"{}", card.name, didYouMean(card.name, known)), {card.name, "", -1});
         return;
     }
     CardFields fields(card, def, diags);
@@ -814,7 +816,7 @@ ModelSpec buildSpec(const Deck& deck, Diagnostics& diags) {
         if (o != once.end()) {
             if (o->second.line != 0) {
                 diags.error(card.loc, fmt::format("second {} card: {} appears at most once (the first is at {}:{})",
-                                                  card.name, card.name, o->second.file, o->second.line));
+                                                  card.name, card.name, o->second.file, o->second.line), {card.name, "", -1});
                 // its fields are still checked, into a spec that is thrown away
                 ModelSpec scratch;
                 scratch.topFile = spec.topFile;

@@ -19,6 +19,11 @@ using Vec3 = std::array<double, 3>;
 struct Origin {
     SourceLoc card;                 // column 1 of the card's first line
     std::vector<SourceLoc> fields;  // one per field present on the card's lines
+    std::string cardName;           // "NODE": the subject of diagnostics about the card
+    std::string key;                // its key fields as written, upper-cased ("1 2")
+    int keyField = 0;               // its last key field, the one a duplicate key is about
+    // The subject of a diagnostic about field i (-1: the whole card).
+    Subject about(int i) const { return {cardName, key, i}; }
     // Location of field i, or of the card when the card has no such field.
     SourceLoc at(int i) const {
         if (i >= 0 && i < static_cast<int>(fields.size())) return fields[i];

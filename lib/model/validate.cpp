@@ -21,8 +21,10 @@ namespace {
 struct Ctx {
     const ModelSpec& spec;
     Diagnostics& diags;
-    void error(const Origin& o, int field, const std::string& msg) { diags.error(o.at(field), msg); }
-    void warning(const Origin& o, int field, const std::string& msg) { diags.warning(o.at(field), msg); }
+    void error(const Origin& o, int field, const std::string& msg) { diags.error(o.at(field), msg, o.about(field)); }
+    void warning(const Origin& o, int field, const std::string& msg) { diags.warning(o.at(field), msg, o.about(field)); }
+    // An error about the whole card (at its column 1) that names one field: a duplicate key.
+    void cardError(const Origin& o, int field, const std::string& msg) { diags.error(o.card, msg, o.about(field)); }
 };
 
 // "line 5" in the same file as `here`, else "file:5".
@@ -47,7 +49,7 @@ void checkDuplicates(Ctx& c, const std::vector<T>& cards, KeyFn key, LabelFn lab
     for (const T& card : cards) {
         auto [it, fresh] = seen.emplace(key(card), &card.src);
         if (!fresh)
-            c.error(card.src, -1, fmt::format("{}: duplicate {}, first given at {}", label(card),
+            c.cardError(card.src, card.src.keyField, fmt::format("{}: duplicate {}, first given at {}", label(card),
                                                  keyName, lineOf(*it->second, card.src)));
     }
 }
@@ -68,7 +70,7 @@ void checkBlockIds(Ctx& c) {
         if (all[i].id != all[i - 1].id) continue;
         size_t first = i - 1;
         while (first > 0 && all[first - 1].id == all[i].id) --first;
-        c.error(*all[i].src, -1, fmt::format("{} {} field ID: controller block {} already defined by {} at {}",
+        c.cardError(*all[i].src, 0, fmt::format("{} {} field ID: controller block {} already defined by {} at {}",
                                             all[i].card, all[i].id, all[i].id, all[first].card,
                                             lineOf(*all[first].src, *all[i].src)));
     }

@@ -266,16 +266,13 @@ std::vector<std::string> Document::fieldErrors(const Item& card, int field, int 
     }
     std::vector<std::string> out;
     if (!found) return out;
-    // An error about the whole card (a duplicate key) stands at its column 1 and
-    // names the key field: "… field ID: duplicate …".
-    const CardDef* def = findCardDef(c.name);
-    const std::string tag = def ? fmt::format(" field {}: ", fieldName(*def, field)) : std::string();
+    // An error about the whole card (a duplicate key) stands at its column 1;
+    // its subject names the field.
     Diagnostics diags = probe.checkNow();
     for (const Diagnostic& g : diags.all()) {
         if (g.severity != Severity::Error || g.loc.file != loc.file) continue;
         const bool atField = g.loc.line == loc.line && g.loc.column == loc.column;
-        const bool wholeCard = !tag.empty() && g.loc.line == cardLoc.line && g.loc.column == 1 &&
-                               g.message.find(tag) != std::string::npos;
+        const bool wholeCard = g.loc.line == cardLoc.line && g.subject.card == c.name && g.subject.field == field;
         if (atField || wholeCard) out.push_back(g.message);
     }
     return out;
