@@ -16,9 +16,16 @@ enum class FieldKind {
     Unused,   // a slot the card does not use: must stay blank
 };
 
+// One allowed keyword of a field and what it means, in one line (treeset's help).
+struct Choice {
+    const char* name;
+    const char* meaning;
+};
+
 struct FieldDef {
     const char* name;
     FieldKind kind;
+    std::vector<Choice> choices = {};   // a keyword field's allowed values, in the order messages list them
 };
 
 struct CardDef {
@@ -33,6 +40,9 @@ struct CardDef {
 // The schema of a field card (upper-case name), or nullptr for text cards and
 // unknown names.
 const CardDef* findCardDef(std::string_view upperName);
+
+// The named field of a card (upper-case names), nullptr when unknown.
+const FieldDef* findFieldDef(std::string_view card, std::string_view field);
 
 // Kind of field i of a card, Unused past its last field.
 FieldKind fieldKind(const CardDef& def, int i);

@@ -20,7 +20,8 @@ bool checkNoInnerBlank(CardFields& c, int i, std::string_view field) {
     return false;
 }
 
-std::string choiceList(std::initializer_list<std::string_view> choices) {
+template <class Choices>
+std::string choiceList(const Choices& choices) {
     std::string s;
     size_t k = 0, n = choices.size();
     for (std::string_view ch : choices) {
@@ -139,8 +140,11 @@ std::optional<std::string> textOrBlank(CardFields& c, int i, std::string_view fi
     return upper(c.raw(i));
 }
 
-int keywordOrBlank(CardFields& c, int i, std::string_view field,
-                   std::initializer_list<std::string_view> choices, int dflt) {
+namespace {
+
+// The index of field i's keyword among `choices`, `dflt` when blank, -1 on error.
+template <class Choices>
+int keywordAmong(CardFields& c, int i, std::string_view field, const Choices& choices, int dflt) {
     if (c.blank(i)) return dflt;
     if (!checkNoInnerBlank(c, i, field)) return -1;
     std::string u = upper(c.raw(i));
@@ -153,12 +157,38 @@ int keywordOrBlank(CardFields& c, int i, std::string_view field,
     return -1;
 }
 
-int keyword(CardFields& c, int i, std::string_view field, std::initializer_list<std::string_view> choices) {
+template <class Choices>
+int requiredKeyword(CardFields& c, int i, std::string_view field, const Choices& choices) {
     if (c.blank(i)) {
         c.fieldError(i, field, fmt::format("expected {}, got a blank field", choiceList(choices)));
         return -1;
     }
-    return keywordOrBlank(c, i, field, choices, -1);
+    return keywordAmong(c, i, field, choices, -1);
+}
+
+// The names of field i's choices in the card table.
+std::vector<std::string_view> tableChoices(const CardFields& c, int i) {
+    std::vector<std::string_view> names;
+    if (c.def() && i >= 0 && i < static_cast<int>(c.def()->fields.size()))
+        for (const Choice& ch : c.def()->fields[i].choices) names.push_back(ch.name);
+    return names;
+}
+
+}  // namespace
+
+int keywordOrBlank(CardFields& c, int i, std::string_view field,
+                   std::initializer_list<std::string_view> choices, int dflt) {
+    return keywordAmong(c, i, field, choices, dflt);
+}
+
+int keyword(CardFields& c, int i, std::string_view field, std::initializer_list<std::string_view> choices) {
+    return requiredKeyword(c, i, field, choices);
+}
+
+int keyword(CardFields& c, int i) { return requiredKeyword(c, i, fieldName(*c.def(), i), tableChoices(c, i)); }
+
+int keywordOrBlank(CardFields& c, int i, int dflt) {
+    return keywordAmong(c, i, fieldName(*c.def(), i), tableChoices(c, i), dflt);
 }
 
 std::optional<SignalName> parseSignalName(std::string_view text) {

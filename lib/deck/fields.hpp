@@ -62,6 +62,10 @@ int keyword(CardFields& c, int i, std::string_view field, std::initializer_list<
 int keywordOrBlank(CardFields& c, int i, std::string_view field,
                    std::initializer_list<std::string_view> choices, int dflt);
 
+// The same with the choices of field i in the card table (deck/cards.hpp).
+int keyword(CardFields& c, int i);
+int keywordOrBlank(CardFields& c, int i, int dflt);
+
 // A text value (at most 12 characters), upper-cased; nullopt when blank or bad.
 std::optional<std::string> textOrBlank(CardFields& c, int i, std::string_view field);
 

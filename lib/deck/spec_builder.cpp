@@ -41,7 +41,7 @@ double realBlank(CardFields& c, int i, double dflt = 0) { return realOrBlank(c, 
 void buildBody(CardFields& c, ModelSpec& s) {
     BodySpec b;
     b.id = intField(c, 0);
-    int type = keyword(c, 1, "TYPE", {"RIGID", "FLEX"});
+    int type = keyword(c, 1);
     b.type = type == 1 ? BodyType::Flex : BodyType::Rigid;
     if (type == 1) {
         for (int i = 2; i < 12; ++i)
@@ -107,7 +107,7 @@ void buildHinge(CardFields& c, ModelSpec& s) {
     h.id = intField(c, 0);
     h.parent = intField(c, 1);
     h.pnode = intField(c, 2);
-    h.type = keywordOrBlank(c, 3, "TYPE", {"GIMBAL", "SPHERE"}, 0) == 1 ? HingeType::Sphere : HingeType::Gimbal;
+    h.type = keywordOrBlank(c, 3, 0) == 1 ? HingeType::Sphere : HingeType::Gimbal;
     h.src = c.origin();
     s.hinges.push_back(std::move(h));
 }
@@ -172,7 +172,7 @@ void buildHPresc(CardFields& c, ModelSpec& s) {
     HPrescSpec p;
     p.hinge = intField(c, 0);
     p.dof = intField(c, 1);
-    p.mode = keyword(c, 2, "MODE", {"POS", "RATE"}) == 1 ? PrescMode::Rate : PrescMode::Pos;
+    p.mode = keyword(c, 2) == 1 ? PrescMode::Rate : PrescMode::Pos;
     p.func = intField(c, 3);
     p.src = c.origin();
     s.hpresc.push_back(std::move(p));
@@ -279,7 +279,7 @@ void tablePoints(CardFields& c, FuncSpec& f) {
 void buildFunc(CardFields& c, ModelSpec& s) {
     FuncSpec f;
     f.id = intField(c, 0);
-    int type = keyword(c, 1, "TYPE", {"CONST", "STEP", "RAMP", "SINE", "PULSE", "CYCLOID", "TABLE"});
+    int type = keyword(c, 1);
     if (type < 0) {
         for (int i = 2; i < c.size(); ++i) realOrBlank(c, i, fieldName(*c.def(), i));
     } else {
@@ -344,16 +344,18 @@ void lenientMount(CardFields& c, int& body, int& node, int& rbody, int& rnode, V
     axis = vec3OrBlank(c, 6);
 }
 
+// The name of choice `type` of the card's TYPE (field 2) in the card table.
+const char* typeName(const CardFields& c, int type) { return c.def()->fields[1].choices[type].name; }
+
 void buildSensor(CardFields& c, ModelSpec& s) {
-    static const char* names[] = {"RGYRO", "IGYRO", "ACCEL", "POS", "VEL", "TACH", "POT"};
     SensorSpec sn;
     sn.id = intField(c, 0);
-    int type = keyword(c, 1, "TYPE", {"RGYRO", "IGYRO", "ACCEL", "POS", "VEL", "TACH", "POT"});
+    int type = keyword(c, 1);
     if (type >= 0) {
         sn.type = static_cast<SensorType>(type);
         bool reference = sn.type == SensorType::Pos || sn.type == SensorType::Vel;
         bool axis = sn.type != SensorType::Tach && sn.type != SensorType::Pot;
-        mountFields(c, names[type], {reference, axis}, sn.body, sn.node, sn.rbody, sn.rnode, sn.axis);
+        mountFields(c, typeName(c, type), {reference, axis}, sn.body, sn.node, sn.rbody, sn.rnode, sn.axis);
     } else {
         lenientMount(c, sn.body, sn.node, sn.rbody, sn.rnode, sn.axis);
     }
@@ -364,18 +366,17 @@ void buildSensor(CardFields& c, ModelSpec& s) {
 }
 
 void buildActuator(CardFields& c, ModelSpec& s) {
-    static const char* names[] = {"JET", "HYDR", "WHEEL", "TMOTOR"};
     ActuatorSpec a;
     a.id = intField(c, 0);
-    int type = keyword(c, 1, "TYPE", {"JET", "HYDR", "WHEEL", "TMOTOR"});
+    int type = keyword(c, 1);
     if (type >= 0) {
         a.type = static_cast<ActuatorType>(type);
         bool reference = a.type == ActuatorType::Hydr;
         bool axis = a.type == ActuatorType::Jet || a.type == ActuatorType::Wheel;
-        mountFields(c, names[type], {reference, axis}, a.body, a.node, a.rbody, a.rnode, a.axis);
+        mountFields(c, typeName(c, type), {reference, axis}, a.body, a.node, a.rbody, a.rnode, a.axis);
         // PARAM is HYDR's lag τ and WHEEL's spin inertia J only.
         if (a.type == ActuatorType::Hydr || a.type == ActuatorType::Wheel) a.param = realBlank(c, 11);
-        else mustBeBlank(c, 11, "PARAM", fmt::format("not used by {}", names[type]));
+        else mustBeBlank(c, 11, "PARAM", fmt::format("not used by {}", typeName(c, type)));
     } else {
         lenientMount(c, a.body, a.node, a.rbody, a.rnode, a.axis);
         a.param = realBlank(c, 11);
@@ -558,7 +559,7 @@ void buildUserPar(CardFields& c, ModelSpec& s) {
 // §7 run control.
 void buildInteg(CardFields& c, ModelSpec& s) {
     IntegSpec g;
-    int m = keywordOrBlank(c, 0, "METHOD", {"RK4", "RKF45", "RK8PD", "MSBDF"}, 2);
+    int m = keywordOrBlank(c, 0, 2);
     g.method = m < 0 ? IntegMethod::RK8PD : static_cast<IntegMethod>(m);
     g.step = realOrNone(c, 1, "STEP");
     g.reltol = realBlank(c, 2, 1e-8);
@@ -587,7 +588,7 @@ void buildLinear(CardFields& c, ModelSpec& s) {
     LinearSpec l;
     l.tlin = realBlank(c, 0);
     l.delta = realBlank(c, 1, 1e-6);
-    l.mode = keywordOrBlank(c, 2, "MODE", {"OPEN", "CLOSED"}, 0) == 1 ? LinearMode::Closed : LinearMode::Open;
+    l.mode = keywordOrBlank(c, 2, 0) == 1 ? LinearMode::Closed : LinearMode::Open;
     l.src = c.origin();
     s.linear = std::move(l);
 }
@@ -615,8 +616,7 @@ void buildFreqResp(CardFields& c, ModelSpec& s) {
 void buildGStiff(CardFields& c, ModelSpec& s) {
     GStiffSpec g;
     g.body = intField(c, 0);
-    const int load = keyword(c, 1, "LOAD", {"AX", "AY", "AZ", "ALX", "ALY", "ALZ", "WXX", "WYY", "WZZ",
-                                            "WXY", "WYZ", "WZX", "FX", "FY", "FZ", "MX", "MY", "MZ"});
+    const int load = keyword(c, 1);
     if (load >= 0) g.load = static_cast<GsLoad>(load);
     if (load >= 0 && isPointLoad(g.load)) {
         g.node = intField(c, 2);
@@ -634,7 +634,7 @@ void buildGStiff(CardFields& c, ModelSpec& s) {
 void buildGeomStif(CardFields& c, ModelSpec& s) {
     GeomStiffSpec g;
     g.body = intField(c, 0);
-    g.on = keyword(c, 1, "STATE", {"ON", "OFF"}) != 1;
+    g.on = keyword(c, 1) != 1;
     g.src = c.origin();
     s.geomstif.push_back(std::move(g));
 }
@@ -676,7 +676,7 @@ void buildSLag(CardFields& c, ModelSpec& s) {
     l.sensor = intField(c, 0);
     l.tau = realField(c, 1);
     positive(c, 1, l.tau, "a time constant in s");
-    l.settled = keywordOrBlank(c, 2, "START", {"ZERO", "SETTLED"}, 0) == 1;
+    l.settled = keywordOrBlank(c, 2, 0) == 1;
     l.src = c.origin();
     s.slag.push_back(std::move(l));
 }

@@ -1,5 +1,6 @@
 #include "core/catalogue.hpp"
 #include <fmt/format.h>
+#include "deck/cards.hpp"
 #include "deck/format.hpp"
 
 namespace tt::setup {
@@ -23,6 +24,12 @@ FieldInfo nonneg(const char* name, const char* meaning, const char* unit, const 
 FieldInfo kw(const char* name, const char* meaning, std::vector<std::string> choices, const char* dflt = "") {
     return {.name = name, .meaning = meaning, .kind = K, .choices = std::move(choices), .dflt = dflt};
 }
+// The allowed values of a keyword field, from the card table (deck/cards.hpp).
+std::vector<std::string> choicesOf(const char* card, const char* field) {
+    std::vector<std::string> names;
+    for (const Choice& c : findFieldDef(card, field)->choices) names.push_back(c.name);
+    return names;
+}
 std::vector<FieldInfo> inertia(const char* of) {
     std::vector<FieldInfo> v;
     for (const char* n : {"IXX", "IYY", "IZZ"}) v.push_back(nonneg(n, of, "kg*m^2"));
@@ -38,13 +45,11 @@ std::vector<FieldInfo> axis(const char* of) {
 }
 
 std::vector<CardInfo> build() {
-    const std::vector<std::string> sensorTypes{"RGYRO", "IGYRO", "ACCEL", "POS", "VEL", "TACH", "POT"};
-    const std::vector<std::string> actTypes{"JET", "HYDR", "WHEEL", "TMOTOR"};
     FieldInfo coef = real("COEF", "coefficient", "", "");
     return {
         {"TITLE", "run title, printed on every output", Section::Title, {}, {}, true},
         {"BODY", "a body: RIGID with mass properties, or FLEX (data from NODE/MODE/SHAPE cards)", Section::Bodies,
-         cat({id("body ID"), kw("TYPE", "body type", {"RIGID", "FLEX"}),
+         cat({id("body ID"), kw("TYPE", "body type", choicesOf("BODY", "TYPE")),
               nonneg("MASS", "mass of the body (blank for FLEX)", "kg", ""),
               real("CMX", "centre of mass from the body origin, x", "m"),
               real("CMY", "centre of mass from the body origin, y", "m"),
@@ -71,7 +76,7 @@ std::vector<CardInfo> build() {
         {"HINGE", "the hinge joining a body to its parent", Section::Hinges,
          {ref("ID", "body whose hinge this is", Ref::Body), ref("PARENT", "parent body (0 = inertial frame)", Ref::BodyOrZero),
           ref("PNODE", "node of the parent where the hinge sits (0 = its origin)", Ref::Node, 1),
-          kw("TYPE", "hinge type", {"GIMBAL", "SPHERE"}, "GIMBAL")}},
+          kw("TYPE", "hinge type", choicesOf("HINGE", "TYPE"), "GIMBAL")}},
         {"HROT", "one rotational DOF of a GIMBAL hinge (axis in the rotated frame)", Section::Hinges,
          cat({ref("ID", "hinge", Ref::Hinge)}, axis("rotation axis, need not be unit"))},
         {"HTRAN", "one translational DOF (axis fixed in the hinge frame)", Section::Hinges,
@@ -93,7 +98,7 @@ std::vector<CardInfo> build() {
           real("E3", "e3", "")}},
         {"HPRESC", "prescribed motion of one DOF", Section::Hinges,
          {ref("ID", "hinge", Ref::Hinge), ref("DOF", "DOF of the hinge", Ref::Dof, 0),
-          kw("MODE", "POS: the function is the coordinate; RATE: the function is the rate", {"POS", "RATE"}),
+          kw("MODE", "POS: the function is the coordinate; RATE: the function is the rate", choicesOf("HPRESC", "MODE")),
           ref("FUNC", "function generator", Ref::Func)}},
         {"MINIT", "initial modal coordinate and rate", Section::Hinges,
          {ref("BODY", "FLEX body", Ref::FlexBody), ref("MODE", "mode", Ref::Mode, 0), real("ETA0", "initial coordinate", ""),
@@ -116,16 +121,16 @@ std::vector<CardInfo> build() {
           nonneg("CRX", "rotational damping x", "N*m*s/rad"), nonneg("CRY", "rotational damping y", "N*m*s/rad"),
           nonneg("CRZ", "rotational damping z", "N*m*s/rad")}},
         {"FUNC", "function generator, output signal F<id>", Section::Functions,
-         {id("function ID"), kw("TYPE", "function type", {"CONST", "STEP", "RAMP", "SINE", "PULSE", "CYCLOID", "TABLE"}),
+         {id("function ID"), kw("TYPE", "function type", choicesOf("FUNC", "TYPE")),
           real("P1", "parameter 1", ""), real("P2", "parameter 2", ""), real("P3", "parameter 3", ""),
           real("P4", "parameter 4", "")}, real("P", "TABLE point t or v", "")},
         {"SENSOR", "sensor, output signal S<id> = GAIN*measurement + BIAS", Section::Sensors,
-         cat({id("sensor ID"), kw("TYPE", "sensor type", sensorTypes), ref("BODY", "body (TACH/POT: hinge)", Ref::BodyOrZero),
+         cat({id("sensor ID"), kw("TYPE", "sensor type", choicesOf("SENSOR", "TYPE")), ref("BODY", "body (TACH/POT: hinge)", Ref::BodyOrZero),
               ref("NODE", "node (TACH/POT: DOF)", Ref::Node, 2), ref("RBODY", "reference body (POS/VEL)", Ref::BodyOrZero),
               ref("RNODE", "reference node (POS/VEL)", Ref::Node, 4)},
              cat(axis("measuring axis"), {real("GAIN", "gain", "", "1"), real("BIAS", "bias", "")}))},
         {"ACTUATOR", "actuator, command input A<id>", Section::Actuators,
-         cat({id("actuator ID"), kw("TYPE", "actuator type", actTypes), ref("BODY", "body (TMOTOR: hinge)", Ref::BodyOrZero),
+         cat({id("actuator ID"), kw("TYPE", "actuator type", choicesOf("ACTUATOR", "TYPE")), ref("BODY", "body (TMOTOR: hinge)", Ref::BodyOrZero),
               ref("NODE", "node (TMOTOR: DOF)", Ref::Node, 2), ref("RBODY", "second body (HYDR)", Ref::BodyOrZero),
               ref("RNODE", "second node (HYDR)", Ref::Node, 4)},
              cat(axis("axis"), {real("GAIN", "gain", "", "1"), nonneg("LIMIT", "output limit (0 = none)", ""),
@@ -160,7 +165,7 @@ std::vector<CardInfo> build() {
          {ref("FROM", "signal (S<id>, F<id>, C<id>.<k>, U<id>.<k>)", Ref::Signal),
           ref("TO", "input (A<id>, C<id>.<k>, U<id>.<k>)", Ref::Input), real("GAIN", "gain", "", "1")}},
         {"INTEG", "integration method", Section::Run,
-         {kw("METHOD", "RK4 fixed step; RKF45, RK8PD adaptive; MSBDF stiff", {"RK4", "RKF45", "RK8PD", "MSBDF"}, "RK8PD"),
+         {kw("METHOD", "RK4 fixed step; RKF45, RK8PD adaptive; MSBDF stiff", choicesOf("INTEG", "METHOD"), "RK8PD"),
           {.name = "STEP", .meaning = "(first) step", .unit = "s", .kind = R, .dflt = "PRINTDT/10", .min = 0, .minOpen = true},
           {.name = "RELTOL", .meaning = "relative tolerance", .kind = R, .dflt = "1e-8", .min = 0, .minOpen = true},
           {.name = "ABSTOL", .meaning = "absolute tolerance", .kind = R, .dflt = "1e-10", .min = 0, .minOpen = true}}},
@@ -172,14 +177,14 @@ std::vector<CardInfo> build() {
         {"LINEAR", "linearization", Section::Linear,
          {real("TLIN", "time of linearization", "s"),
           {.name = "DELTA", .meaning = "relative perturbation", .kind = R, .dflt = "1e-6", .min = 0, .minOpen = true},
-          kw("MODE", "OPEN plant or CLOSED loop", {"OPEN", "CLOSED"}, "OPEN")}},
+          kw("MODE", "OPEN plant or CLOSED loop", choicesOf("LINEAR", "MODE"), "OPEN")}},
         // Extensions (manual/deck-reference.md §9).
         {"GSTIFF", "entry (I, J) of a FLEX body's modal geometric stiffness for one unit load (treeflx --geometric)",
          Section::Nodes,
          {ref("BODY", "FLEX body", Ref::FlexBody),
           kw("LOAD", "unit load: AX..AZ acceleration, ALX..ALZ angular acceleration, WXX..WZX angular velocity "
                      "products (inertia loads), FX..FZ force, MX..MZ moment at NODE",
-             {"AX", "AY", "AZ", "ALX", "ALY", "ALZ", "WXX", "WYY", "WZZ", "WXY", "WYZ", "WZX", "FX", "FY", "FZ", "MX", "MY", "MZ"}),
+             choicesOf("GSTIFF", "LOAD")),
           {.name = "NODE", .meaning = "node of the point load (FX..MZ only)", .kind = F,
            .dflt = "blank (inertia loads)", .ref = Ref::Node, .refField = 0},
           ref("I", "row mode", Ref::Mode, 0), ref("J", "column mode", Ref::Mode, 0),
@@ -188,7 +193,7 @@ std::vector<CardInfo> build() {
          {}, false, true},
         {"GEOMSTIF", "geometric stiffness of a FLEX body with GSTIFF cards on or off", Section::Nodes,
          {ref("BODY", "FLEX body with GSTIFF cards", Ref::FlexBody),
-          kw("STATE", "ON: the GSTIFF cards act; OFF: the conventional modal model, cards kept", {"ON", "OFF"})},
+          kw("STATE", "ON: the GSTIFF cards act; OFF: the conventional modal model, cards kept", choicesOf("GEOMSTIF", "STATE"))},
          {}, false, true},
         {"SNOISE", "white noise on a sensor's output, drawn every DT and held", Section::Sensors,
          {ref("ID", "sensor", Ref::Sensor), nonneg("SIGMA", "standard deviation of the noise", "output unit", ""),
@@ -203,7 +208,7 @@ std::vector<CardInfo> build() {
         {"SLAG", "first-order lag (bandwidth) of a sensor's measurement", Section::Sensors,
          {ref("ID", "sensor", Ref::Sensor),
           {.name = "TAU", .meaning = "time constant", .unit = "s", .kind = R, .dflt = "", .min = 0, .minOpen = true},
-          kw("START", "ZERO: the filter starts at 0; SETTLED: at the measurement at T0 (not ACCEL)", {"ZERO", "SETTLED"},
+          kw("START", "ZERO: the filter starts at 0; SETTLED: at the measurement at T0 (not ACCEL)", choicesOf("SLAG", "START"),
              "ZERO")},
          {}, false, true},
         {"JETLOGIC", "on/off logic of a JET: fires +-LIMIT above a threshold, sampled every PERIOD", Section::Actuators,
@@ -258,46 +263,9 @@ const std::vector<Section>& sections() {
 }
 
 std::string choiceMeaning(std::string_view card, std::string_view field, std::string_view choice) {
-    struct Entry { const char *card, *field, *choice, *meaning; };
-    static const Entry table[] = {
-        {"BODY", "TYPE", "RIGID", "a rigid body: MASS, centre of mass and inertia on the card"},
-        {"BODY", "TYPE", "FLEX", "a flexible body: assumed modes from NODE, MODE and SHAPE cards (a beam, or treeflx)"},
-        {"HINGE", "TYPE", "GIMBAL", "0 to 3 rotations about HROT axes, the angles as coordinates (gimbal lock possible)"},
-        {"HINGE", "TYPE", "SPHERE", "3 rotations, Euler parameters as coordinates: any attitude, no gimbal lock"},
-        {"HPRESC", "MODE", "POS", "the function is the coordinate (its rate and acceleration follow)"},
-        {"HPRESC", "MODE", "RATE", "the function is the rate; the coordinate starts at HINIT Q0"},
-        {"FUNC", "TYPE", "CONST", "VALUE for all t"},
-        {"FUNC", "TYPE", "STEP", "0 before T0, AMP after"},
-        {"FUNC", "TYPE", "RAMP", "SLOPE*(t - T0) from T0"},
-        {"FUNC", "TYPE", "SINE", "AMP*sin(2 pi FREQ (t - T0) + PHASE) from T0"},
-        {"FUNC", "TYPE", "PULSE", "AMP on [T0, T0 + WIDTH), 0 elsewhere"},
-        {"FUNC", "TYPE", "CYCLOID", "smooth rise from 0 at T0 to AMP at T0 + DURATION"},
-        {"FUNC", "TYPE", "TABLE", "points (t, v): a natural cubic spline through them, linear for 2 points"},
-        {"SENSOR", "TYPE", "RGYRO", "rate gyro: inertial angular velocity of the node along the axis (rad/s)"},
-        {"SENSOR", "TYPE", "IGYRO", "integrated rate: time integral of the rate, 0 at T0 (rad); the attitude angle of a "
-                                    "SPHERE hinge, which has no angle coordinate"},
-        {"SENSOR", "TYPE", "ACCEL", "accelerometer: specific force of the node along the axis (m/s^2)"},
-        {"SENSOR", "TYPE", "POS", "position of the node relative to node RNODE of RBODY, along the axis (m)"},
-        {"SENSOR", "TYPE", "VEL", "rate of the POS measurement (m/s)"},
-        {"SENSOR", "TYPE", "TACH", "tachometer: rate of one DOF of a hinge (rad/s or m/s)"},
-        {"SENSOR", "TYPE", "POT", "potentiometer: coordinate of one DOF of a hinge (rad or m); not a SPHERE rotation"},
-        {"ACTUATOR", "TYPE", "JET", "reaction jet: force along the axis at the node (N)"},
-        {"ACTUATOR", "TYPE", "HYDR", "hydraulic cylinder: equal and opposite forces on two nodes, along the line between them (N)"},
-        {"ACTUATOR", "TYPE", "WHEEL", "momentum wheel at the node, spin axis along the axis; PARAM its spin inertia (N*m)"},
-        {"ACTUATOR", "TYPE", "TMOTOR", "torque motor on one DOF of a hinge, inside the hinge (N*m or N)"},
-        {"INTEG", "METHOD", "RK4", "classic Runge-Kutta, fixed STEP"},
-        {"INTEG", "METHOD", "RKF45", "Runge-Kutta-Fehlberg 4(5), adaptive step"},
-        {"INTEG", "METHOD", "RK8PD", "Runge-Kutta Prince-Dormand 8(9), adaptive step (the default)"},
-        {"INTEG", "METHOD", "MSBDF", "multistep BDF for stiff models, adaptive step"},
-        {"LINEAR", "MODE", "OPEN", "the plant: inputs the actuator commands, outputs the sensors"},
-        {"LINEAR", "MODE", "CLOSED", "the loop closed by the continuous controller: inputs disturbances at the commands"},
-        {"SLAG", "START", "ZERO", "the filter starts at 0"},
-        {"SLAG", "START", "SETTLED", "the filter starts at the measurement at T0 (not ACCEL)"},
-        {"GEOMSTIF", "STATE", "ON", "the GSTIFF cards act"},
-        {"GEOMSTIF", "STATE", "OFF", "the conventional modal model; the GSTIFF cards are kept"},
-    };
-    for (const Entry& e : table)
-        if (card == e.card && field == e.field && choice == e.choice) return e.meaning;
+    if (const FieldDef* f = findFieldDef(card, field))
+        for (const Choice& c : f->choices)
+            if (choice == c.name) return c.meaning;
     return "";
 }
 

@@ -4,6 +4,7 @@
 // fields of 12 columns per line).
 #include <doctest/doctest.h>
 #include <filesystem>
+#include "core/catalogue.hpp"
 #include "core/document.hpp"
 #include "deck/cards.hpp"
 #include "model/validate.hpp"
@@ -131,4 +132,24 @@ TEST_CASE("subject: on every bad deck of tests/bad, an error's subject field is 
         }
     }
     CHECK(checked > 100);
+}
+
+TEST_CASE("one card table: treeset's keyword choices and their meanings are the deck reader's") {
+    // The sensor types as deck.md §5 lists them, in its order.
+    const std::vector<std::string> sensors{"RGYRO", "IGYRO", "ACCEL", "POS", "VEL", "TACH", "POT"};
+    CHECK(setup::fieldInfo(*setup::cardInfo("SENSOR"), 1)->choices == sensors);
+    for (const setup::CardInfo& card : setup::catalogue())
+        for (const setup::FieldInfo& f : card.fields) {
+            if (f.kind != setup::Kind::Keyword) continue;
+            const FieldDef* def = findFieldDef(card.name, f.name);
+            REQUIRE(def != nullptr);
+            REQUIRE(def->choices.size() == f.choices.size());
+            for (size_t k = 0; k < f.choices.size(); ++k) CHECK(f.choices[k] == def->choices[k].name);
+        }
+    CHECK(setup::choiceMeaning("SENSOR", "TYPE", "TACH") == findFieldDef("SENSOR", "TYPE")->choices[5].meaning);
+    CHECK(setup::choiceMeaning("SENSOR", "TYPE", "NOPE").empty());
+    Parsed p;
+    parseInto(p, fixedLine("SENSOR", {"1", "GYRO"}) + kTime);
+    CHECK(p.hasError("deck.dat:1:21: error: SENSOR 1 field TYPE: expected one of RGYRO, IGYRO, ACCEL, POS, VEL, TACH, "
+                     "POT, got \"GYRO\""));
 }
