@@ -30,6 +30,8 @@ public:
     Origin origin() const;
     // Index of the last non-blank field, -1 when all are blank.
     int lastNonBlank() const;
+    // What a diagnostic about field i (-1: the whole card) is about.
+    Subject subject(int i) const { return {card_.name, key_, i}; }
 
     void fieldError(int i, std::string_view field, std::string_view what);
     void cardError(std::string_view what);
@@ -41,6 +43,7 @@ private:
     const CardDef* def_;
     Diagnostics& diags_;
     std::string label_;
+    std::string key_;   // the key fields as written, upper-cased: "2 1"
     int errors_ = 0;
 };
 
@@ -58,6 +61,10 @@ std::optional<double> realOrNone(CardFields& c, int i, std::string_view field);
 int keyword(CardFields& c, int i, std::string_view field, std::initializer_list<std::string_view> choices);
 int keywordOrBlank(CardFields& c, int i, std::string_view field,
                    std::initializer_list<std::string_view> choices, int dflt);
+
+// The same with the choices of field i in the card table (deck/cards.hpp).
+int keyword(CardFields& c, int i);
+int keywordOrBlank(CardFields& c, int i, int dflt);
 
 // A text value (at most 12 characters), upper-cased; nullopt when blank or bad.
 std::optional<std::string> textOrBlank(CardFields& c, int i, std::string_view field);
