@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 #include "deck/deck.hpp"
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "campaign/expr.hpp"
 
 namespace tt::campaign {

@@ -39,7 +39,7 @@
 #include <Eigen/Dense>
 #include "ctrl/quad.hpp"
 #include "ctrl/treetops_user.h"
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "model/spec.hpp"
 
 namespace tt {

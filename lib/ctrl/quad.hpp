@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 #include <Eigen/Dense>
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "model/spec.hpp"
 
 namespace tt {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 #include <vector>
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "model/spec.hpp"
 
 namespace tt {

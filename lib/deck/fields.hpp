@@ -8,8 +8,9 @@
 #include <string>
 #include <string_view>
 #include "deck/cards.hpp"
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "deck/document.hpp"
+#include "model/names.hpp"   // parseSignalName
 #include "model/spec.hpp"
 
 namespace tt {
@@ -72,9 +73,6 @@ std::optional<std::string> textOrBlank(CardFields& c, int i, std::string_view fi
 // A signal name S<id>, F<id>, C<id>[.<k>], U<id>[.<k>], A<id> (§6) whose kind
 // is one of `kinds`; `role` ("FROM", "TO") is used in messages. Required.
 std::optional<SignalName> signal(CardFields& c, int i, std::string_view field, std::string_view kinds);
-
-// Parses a signal name without reporting (upper-cases it); nullopt when malformed.
-std::optional<SignalName> parseSignalName(std::string_view text);
 
 // Field i must be blank (`why` says why: "not used by TACH").
 void mustBeBlank(CardFields& c, int i, std::string_view field, std::string_view why);

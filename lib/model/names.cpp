@@ -1,5 +1,6 @@
 // Output and signal names (deck.md §6–7) and the model queries they need.
 #include "model/names.hpp"
+#include "util/format.hpp"   // parseInteger
 #include <algorithm>
 #include <cctype>
 #include <map>
@@ -170,7 +171,30 @@ std::optional<OutputName> parseOutputName(std::string_view text) {
     }
 }
 
-// parseSignalName lives in the deck layer (deck/fields.cpp).
+std::optional<SignalName> parseSignalName(std::string_view text) {
+    std::string u = upper(text);
+    if (u.size() < 2 || std::string_view("SFCUA").find(u[0]) == std::string_view::npos) return std::nullopt;
+    SignalName s;
+    s.kind = u[0];
+    s.text = u;
+    size_t dot = u.find('.');
+    std::string idPart = u.substr(1, dot == std::string::npos ? std::string::npos : dot - 1);
+    if (idPart.empty() || idPart.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    std::optional<int> id = parseInteger(idPart);
+    if (!id) return std::nullopt;
+    s.id = *id;
+    if (dot != std::string::npos) {
+        // Only block and user-controller signals have a ".k" (k from 1).
+        if (s.kind != 'C' && s.kind != 'U') return std::nullopt;
+        std::string kPart = u.substr(dot + 1);
+        if (kPart.empty() || kPart.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+        std::optional<int> k = parseInteger(kPart);
+        if (!k || *k < 1) return std::nullopt;
+        s.index = *k;
+    }
+    return s;
+}
+
 
 struct SpecIndexScope::Index {
     const ModelSpec* spec = nullptr;

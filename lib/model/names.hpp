@@ -7,7 +7,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include "deck/fields.hpp"
 #include "model/spec.hpp"
 
 namespace tt {
@@ -35,8 +34,10 @@ struct OutputName {
 // Syntax only (case-insensitive); nullopt when `text` is no name of §7.
 std::optional<OutputName> parseOutputName(std::string_view text);
 
-// A signal or input name of §6 (S3, F2, C4, C4.2, U1.3, A5), case-insensitive:
-// parseSignalName, from the deck layer.
+// A signal or input name of §6 (S3, F2, C4, C4.2, U1.3, A5), case-insensitive,
+// without reporting (upper-cases it); nullopt when malformed. The deck layer's
+// typed accessor (deck/fields.hpp signal) reports on top of it.
+std::optional<SignalName> parseSignalName(std::string_view text);
 
 // "" when the named quantity exists in the model, else the reason it does not
 // ("no hinge 9", "hinge 2 DOF 1 is not prescribed", …).

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 #include <vector>
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 
 namespace tt {
 

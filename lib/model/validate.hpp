@@ -3,7 +3,7 @@
 // goes to `diags` (errors and warnings), pointing at the offending field.
 #pragma once
 #include <iosfwd>
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "model/spec.hpp"
 
 namespace tt {

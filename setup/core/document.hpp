@@ -8,7 +8,7 @@
 #include <vector>
 #include "core/catalogue.hpp"
 #include "deck/deck.hpp"
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "model/spec.hpp"
 
 namespace tt::setup {

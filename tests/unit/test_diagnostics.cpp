@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 #include <sstream>
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 
 using namespace tt;
 

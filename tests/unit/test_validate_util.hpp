@@ -3,7 +3,7 @@
 // 9 + 12·(k mod 6), deck.md §1), and a diagnostics matcher.
 #pragma once
 #include <string>
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include "model/spec.hpp"
 
 namespace tt::testing {

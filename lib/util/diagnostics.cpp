@@ -1,4 +1,4 @@
-#include "deck/diagnostics.hpp"
+#include "util/diagnostics.hpp"
 #include <algorithm>
 #include <cctype>
 #include <ostream>
