@@ -27,10 +27,6 @@ std::string upper(std::string s) {
     return s;
 }
 
-bool isCampaignCard(const std::string& name) {
-    return name == "CAMPAIGN" || name == "VARY" || name == "CORREL" || name == "DERIVE" || name == "ROWS";
-}
-
 // Parses the VARY/CAMPAIGN/CORREL cards; one instance per campaign file.
 class Parser {
 public:

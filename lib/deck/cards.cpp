@@ -158,4 +158,9 @@ std::string fieldName(const CardDef& def, int i) {
     return std::to_string(i + 1);
 }
 
+bool isCampaignCard(std::string_view upperName) {
+    return upperName == "CAMPAIGN" || upperName == "VARY" || upperName == "CORREL" || upperName == "DERIVE" ||
+           upperName == "ROWS";
+}
+
 }  // namespace tt

@@ -41,6 +41,10 @@ struct CardDef {
 // unknown names.
 const CardDef* findCardDef(std::string_view upperName);
 
+// The cards of a campaign file (manual/deck-reference.md §10): read by
+// `treetops campaign`, not by the simulation.
+bool isCampaignCard(std::string_view upperName);
+
 // The named field of a card (upper-case names), nullptr when unknown.
 const FieldDef* findFieldDef(std::string_view card, std::string_view field);
 

@@ -777,7 +777,13 @@ void buildCard(const Deck& deck, const Card& card, ModelSpec& spec, Diagnostics&
     if (!def || b == builders().end()) {
         std::vector<std::string> known{"TITLE", "INCLUDE", "USERLIB"};
         for (const auto& [name, builder] : builders()) known.push_back(name);
-        diags.error(card.loc, fmt::format("unknown card \"{}\"{}", card.name, didYouMean(card.name, known)), {card.name, "", -1});
+        if (isCampaignCard(card.name))
+            diags.error(card.loc, fmt::format("{} is a campaign card (deck reference section 10): this file is a campaign; "
+                                              "run treetops campaign generate FILE -o DIR, then treetops campaign run DIR",
+                                              card.name), {card.name, "", -1});
+        else
+            diags.error(card.loc, fmt::format("unknown card \"{}\"{}", card.name, didYouMean(card.name, known)),
+                        {card.name, "", -1});
         return;
     }
     CardFields fields(card, def, diags);
