@@ -111,6 +111,9 @@ CaseStatus caseStatus(const std::string& dir, int run) {
     std::error_code ec;
     if (fs::exists(folder + "/out/status.txt", ec)) {
         const std::string line = firstLine(folder + "/out/status.txt");
+        // empty: the case's files never reached the disk (a power cut before the
+        // batch's sync, runCases): the case is missing, to run again
+        if (line.empty()) return s;
         if (line == "ok") s.state = CaseState::Ok;
         else {
             s.state = CaseState::Physics;
@@ -135,7 +138,7 @@ CaseStatus runCase(const std::string& dir, int run, const std::string& treetops,
     const std::string tmp = fmt::format("{}/out.tmp.{}", folder, ::getpid());
     fs::create_directories(tmp, ec);
     const auto start = std::chrono::steady_clock::now();
-    const Child child = runChild({treetops, "--quiet", folder + "/deck.dat", "-o", tmp + "/case"}, tmp + "/log.txt", timeout);
+    const Child child = runChild({treetops, "--quiet", "--no-sync", folder + "/deck.dat", "-o", tmp + "/case"}, tmp + "/log.txt", timeout);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int st = child.status;
     if (child.startError.empty() && WIFEXITED(st) && (WEXITSTATUS(st) == 0 || WEXITSTATUS(st) == 1)) {

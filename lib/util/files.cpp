@@ -34,6 +34,8 @@ mode_t targetMode(const std::string& path) {
     return newFileMode();
 }
 
+bool gDurable = true;
+
 void syncFolder(const std::string& folder) {
     const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) return;
@@ -93,7 +95,7 @@ std::string AtomicFile::commit(bool durable) {
     flush();
     if (error_.empty() && ::fchmod(fd_, targetMode(path_)) != 0)
         error_ = "cannot set the permissions of " + path_ + ": " + std::strerror(errno);
-    if (error_.empty() && ::fsync(fd_) != 0) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
+    if (error_.empty() && gDurable && ::fsync(fd_) != 0) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
     if (::close(fd_) != 0 && error_.empty()) error_ = "cannot write " + path_ + ": " + std::strerror(errno);
     fd_ = -1;
     if (error_.empty() && std::rename(tmp_.c_str(), path_.c_str()) != 0)
@@ -104,7 +106,7 @@ std::string AtomicFile::commit(bool durable) {
         return error_;
     }
     tmp_.clear();
-    if (durable) syncFolder(folderOf(path_));
+    if (durable && gDurable) syncFolder(folderOf(path_));
     return "";
 }
 
@@ -115,6 +117,9 @@ void AtomicFile::discard() {
     tmp_.clear();
     buf_.clear();
 }
+
+void setDurableWrites(bool on) { gDurable = on; }
+bool durableWrites() { return gDurable; }
 
 std::string writeFileAtomic(const std::string& path, const std::string& content, const AtomicOptions& options) {
     AtomicFile f;

@@ -40,6 +40,13 @@ private:
     std::string path_, tmp_, buf_, error_;
 };
 
+// Whether commits flush the file and its folder to disk (fsync) before and
+// after the rename; on by default. Off, a commit is still atomic for every
+// reader (rename), but a power cut may leave the new name with an empty file:
+// `treetops --no-sync`, for campaign cases, whose runner syncs once per batch.
+void setDurableWrites(bool on);
+bool durableWrites();
+
 struct AtomicOptions {
     bool syncFolder = true;   // fsync the folder after the rename (durable rename)
 };

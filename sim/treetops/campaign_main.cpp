@@ -1,5 +1,8 @@
 // treetops campaign: the subcommands of manual/campaigns.md. Exit 0 success,
 // 1 a case or an executor failed, 2 a bad campaign or usage.
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -141,6 +144,10 @@ int runCases(const std::string& dir, const std::vector<int>& cases, double timeo
             std::cerr << fmt::format("treetops campaign: error: {}/deck.dat is missing; run treetops campaign generate again\n", runDir(dir, run));
             return 2;
         }
+    // Each case's files are renamed into place without an fsync of their own
+    // (treetops --no-sync); the batch is flushed to disk once, here, at its end.
+    // A case lost to a power cut before that reads as missing and runs again.
+    tt::setDurableWrites(false);
     bool infra = false;
     for (int run : cases) {
         bool done = false;
@@ -149,6 +156,13 @@ int runCases(const std::string& dir, const std::vector<int>& cases, double timeo
         if (!quiet || s.state != CaseState::Ok)
             std::cerr << fmt::format("treetops campaign: run {}: {}{}{}\n", run, done ? "already complete: " : "",
                                      stateName(s.state), s.why.empty() ? "" : ": " + s.why);
+    }
+    if (const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); fd >= 0) {
+        if (::syncfs(fd) != 0) {
+            std::cerr << fmt::format("treetops campaign: error: cannot flush {} to disk: {}\n", dir, std::strerror(errno));
+            infra = true;
+        }
+        ::close(fd);
     }
     return infra ? 1 : 0;
 }

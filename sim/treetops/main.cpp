@@ -37,6 +37,7 @@ const char* kUsage =
     "       treetops --plot DECK [-o P]  simulate, then plot every output into P.png (treeplot)\n"
     "       --progress: progress lines on stderr every second even when it is not a terminal;\n"
     "       --quiet: no progress at all\n"
+    "       --no-sync: outputs renamed into place but not flushed to disk first (campaign cases)\n"
     "       treetops campaign SUBCOMMAND ...  parameter sweeps and Monte Carlo (treetops campaign --help)\n"
     "       treetops --help | --version\n"
     "PREFIX defaults to the deck's path without its extension.\n";
@@ -238,6 +239,10 @@ static int programMain(int argc, char** argv) {
         }
         if (a == "--plot") {
             plot = true;
+            continue;
+        }
+        if (a == "--no-sync") {   // outputs renamed atomically but not fsynced (campaign cases)
+            tt::setDurableWrites(false);
             continue;
         }
         if (a == "--progress" || a == "--quiet") {

@@ -153,6 +153,20 @@ check timeout "a timed-out case exits 1" [ $? -eq 1 ]
 check timeout "it says so" grep -q "run 3: infrastructure failure: timed out after 0.2 s and killed" "$T/to.out"
 check timeout "and leaves no case folder" [ ! -e "$T/to/runs/00003/out" -a -z "$(ls -d "$T"/to/runs/00003/out.tmp.* 2>/dev/null)" ]
 
+# ---------------------------------------------------------------- lost to a power cut
+# Case files are renamed into place without fsync (treetops --no-sync) and the
+# batch is synced once at its end; a case whose status never reached the disk
+# (an empty status.txt, as a power cut before that sync leaves it) is missing,
+# and only it runs again.
+: > "$T/mc/runs/00007/out/status.txt"
+"$TT" campaign status "$T/mc" > "$T/lost.out" 2>&1
+check lost "an empty status.txt counts as missing" grep -q "50 runs: 49 ok, 0 physics failures, 0 infrastructure failures, 1 missing" "$T/lost.out"
+"$TT" campaign run "$T/mc" --case 7 --case 8 > "$T/lost2.out" 2>&1
+check lost "run --case reruns it (status ok again) and leaves the complete one alone" \
+    [ "$(head -1 "$T/mc/runs/00007/out/status.txt")" = ok -a -n "$(grep "run 8: already complete: ok" "$T/lost2.out")" ]
+"$TT" --quiet "$T/mc/runs/00007/deck.dat" -o "$T/durable7" > /dev/null 2>&1
+check lost "the rerun case's .csv equals a durable run of its deck" cmp -s "$T/durable7.csv" "$T/mc/runs/00007/out/case.csv"
+
 # ---------------------------------------------------------------- bad
 printf 'INCLUDE pendulum.dat\nCAMPAIGN 1\nVARY    M           BODY        1           MASS        GAUSS       1.0\n' > "$T/bad.dat"
 "$TT" campaign generate "$T/bad.dat" > "$T/bad.out" 2>&1
