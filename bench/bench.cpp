@@ -15,6 +15,7 @@
 #include <thread>
 #include <unistd.h>
 #include <vector>
+#include "build_model.hpp"
 #include "deck/deck.hpp"
 #include "dyn/cholesky.hpp"
 #include "dyn/model.hpp"
@@ -119,33 +120,8 @@ std::string flexNodesDeck(int nn, bool pointMasses) {
 
 // ------------------------------------------------------------ models
 
-struct Built {
-    tt::ModelSpec spec;
-    tt::Model model;
-    bool ok = false;
-};
-
-Built build(const std::string& text) {
-    Built b;
-    // a fresh file (mkstemps: O_EXCL), never one planted at a predictable name
-    std::string path = "/tmp/tt_bench_XXXXXX.dat";
-    const int fd = ::mkstemps(path.data(), 4);
-    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
-        if (fd >= 0) ::close(fd);
-        return b;
-    }
-    ::close(fd);
-    tt::Diagnostics d;
-    tt::DeckPtr deck = tt::readDeck(path, d);
-    b.spec = tt::buildSpec(*deck, d);
-    if (!d.hasErrors()) tt::validate(b.spec, d);
-    if (!d.hasErrors()) b.model = tt::buildModel(b.spec, d);
-    std::remove(path.c_str());
-    for (const tt::Diagnostic& x : d.all())
-        if (x.severity == tt::Severity::Error) std::fprintf(stderr, "%s\n", x.format().c_str());
-    b.ok = !d.hasErrors();
-    return b;
-}
+using bench::Built;
+using bench::build;
 
 // ------------------------------------------------------------ timing
 

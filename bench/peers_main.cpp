@@ -11,6 +11,7 @@
 #include <string>
 #include <unistd.h>
 #include <vector>
+#include "build_model.hpp"
 #include "deck/deck.hpp"
 #include "dyn/model.hpp"
 #include "model/validate.hpp"
@@ -100,32 +101,8 @@ peers::Tree freeBase(int arms, int len) {
     return t;
 }
 
-struct Built {
-    tt::ModelSpec spec;
-    tt::Model model;
-    bool ok = false;
-};
-
-Built build(const std::string& text) {
-    Built b;
-    std::string path = "/tmp/tt_peers_XXXXXX.dat";
-    const int fd = ::mkstemps(path.data(), 4);
-    if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size())) {
-        if (fd >= 0) ::close(fd);
-        return b;
-    }
-    ::close(fd);
-    tt::Diagnostics d;
-    tt::DeckPtr deck = tt::readDeck(path, d);
-    b.spec = tt::buildSpec(*deck, d);
-    if (!d.hasErrors()) tt::validate(b.spec, d);
-    if (!d.hasErrors()) b.model = tt::buildModel(b.spec, d);
-    std::remove(path.c_str());
-    for (const tt::Diagnostic& x : d.all())
-        if (x.severity == tt::Severity::Error) std::fprintf(stderr, "%s\n", x.format().c_str());
-    b.ok = !d.hasErrors();
-    return b;
-}
+using bench::Built;
+using bench::build;
 
 // FLEX body k: nn point-mass nodes along x (0.5 kg each, 2 m), nm bending
 // modes in y and z (sampled cantilever shapes, as in bench/bench.cpp).
