@@ -79,25 +79,7 @@ std::string spacecraftDeck(int arms, int len) {
     return d + "TIME,0,1,0.01\n";
 }
 
-// FLEX body k, nn nodes along x (mass 0.5 each, rotary inertia unless
-// `pointMasses`), nm bending modes in y and z.
-std::string flexBody(int k, int nm, int nn = 20, bool pointMasses = false) {
-    std::string d = fmt::format("BODY,{},FLEX\n", k);
-    for (int n = 1; n <= nn; ++n)
-        d += fmt::format("NODE,{},{},{:.4f},0,0,0.5\n{}", k, n, 2.0 * n / nn, pointMasses ? "" : "+,0.002,0.001,0.001\n");
-    for (int l = 1; l <= nm; ++l) {
-        d += fmt::format("MODE,{},{},{:.1f},0.01\nMINIT,{},{},0.01,0.02\n", k, l, 1.0 + l, k, l);
-        // sampled cantilever-like shapes: independent for l ≤ 20
-        const double beta = (2 * ((l + 1) / 2) - 1) * M_PI / 2;
-        for (int n = 1; n <= nn; ++n) {
-            const double s = static_cast<double>(n) / nn;
-            const double u = std::sin(beta * s), r = beta * std::cos(beta * s) / 2.0;
-            d += l % 2 == 1 ? fmt::format("SHAPE,{},{},{},0,{:.6f},0\n+,0,0,{:.6f}\n", k, l, n, u, r)
-                            : fmt::format("SHAPE,{},{},{},0,0,{:.6f}\n+,0,{:.6f},0\n", k, l, n, u, -r);
-        }
-    }
-    return d;
-}
+using bench::flexBody;
 
 // Chain of nb FLEX bodies of nm modes, each on a 1-DOF hinge at the previous tip.
 std::string flexChainDeck(int nb, int nm) {

@@ -104,23 +104,8 @@ peers::Tree freeBase(int arms, int len) {
 using bench::Built;
 using bench::build;
 
-// FLEX body k: nn point-mass nodes along x (0.5 kg each, 2 m), nm bending
-// modes in y and z (sampled cantilever shapes, as in bench/bench.cpp).
-std::string flexBody(int k, int nm, int nn) {
-    std::string d = fmt::format("BODY,{},FLEX\n", k);
-    for (int n = 1; n <= nn; ++n) d += fmt::format("NODE,{},{},{:.4f},0,0,0.5\n", k, n, 2.0 * n / nn);
-    for (int l = 1; l <= nm; ++l) {
-        d += fmt::format("MODE,{},{},{:.1f},0.01\nMINIT,{},{},0.01,0.02\n", k, l, 1.0 + l, k, l);
-        const double beta = (2 * ((l + 1) / 2) - 1) * M_PI / 2;
-        for (int n = 1; n <= nn; ++n) {
-            const double s = static_cast<double>(n) / nn;
-            const double u = std::sin(beta * s), r = beta * std::cos(beta * s) / 2.0;
-            d += l % 2 == 1 ? fmt::format("SHAPE,{},{},{},0,{:.6f},0\n+,0,0,{:.6f}\n", k, l, n, u, r)
-                            : fmt::format("SHAPE,{},{},{},0,0,{:.6f}\n+,0,{:.6f},0\n", k, l, n, u, -r);
-        }
-    }
-    return d;
-}
+// FLEX body k: nn point-mass nodes along x (as in bench/bench.cpp).
+std::string flexBody(int k, int nm, int nn) { return bench::flexBody(k, nm, nn, true); }
 
 // nb FLEX bodies in series, each on a pin at the tip node of the one before.
 std::string flexChainDeck(int nb, int nm, int nn) {
